@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.20)
+project(shadestep VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(SHADESTEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SHADESTEP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The document frames are compiled into the binary, so it runs from anywhere;
+# --template FILE replaces one at run time.
+file(GLOB_RECURSE TEMPLATE_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS templates/*.mustache)
+set(EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp)
+add_custom_command(
+  OUTPUT ${EMBEDDED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED_CPP} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          "-DFILES=${TEMPLATE_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_templates.cmake
+  DEPENDS ${TEMPLATE_FILES} cmake/embed_templates.cmake
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+
+# One concept per file in src/; main.cpp is the executable, the rest is the library.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(REMOVE_ITEM CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+add_library(shadestep_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
+target_include_directories(shadestep_core PUBLIC src ${MUSTACHE_INCLUDE_DIR})
+target_compile_definitions(shadestep_core PUBLIC SHADESTEP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(shadestep_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+
+add_executable(shadestep src/main.cpp)
+target_link_libraries(shadestep PRIVATE shadestep_core)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,99 @@
+// The derivation as data: given quantities and an ordered list of steps, each with its
+// words and a formula whose value is computed from the formula itself.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "expr.h"
+
+namespace shadestep {
+
+enum class Carry { Exact, Displayed };
+
+// A named quantity that formulas can refer to: a given datum or a step's result.
+struct Quantity {
+  std::string id;       // "given.ka", "gouraud.I_A"
+  std::string symbol;   // LaTeX: "k_a", "I_{A}"
+  bool symbol_compound = false;  // a symbol such as \hat{N}\cdot\hat{L}
+  Value value;          // full precision
+  bool given = false;   // data from the problem: printed as written, never rounded
+};
+
+struct Step {
+  std::string id;          // stable: "gouraud.I_A"
+  std::string technique;   // "given", "flat", "gouraud", "phong"
+  std::string title;       // the sentence that says what the step does
+  std::string symbol;      // what it computes, in LaTeX: "I_{A}"
+  ExprPtr formula;
+  Value value;             // evaluate(formula) over the carried values of its references
+  std::vector<std::string> remarks;  // sentences printed after the equation
+
+  // The three forms a step is printed in.
+  std::string symbolic;     // the formula in symbols
+  std::string substituted;  // with the numbers put in
+  std::string result;       // the value, rounded for display
+};
+
+// What a person writes down for an equation: symbol = symbolic = substituted = result,
+// with any form that only repeats the one before it left out.
+std::vector<std::string> equation_parts(const Step& step);
+std::string equation_latex(const Step& step);
+
+class Derivation {
+ public:
+  Derivation(int decimals, Carry carry) : decimals_(decimals), carry_(carry) {}
+
+  int decimals() const { return decimals_; }
+  Carry carry() const { return carry_; }
+
+  // Binds a given datum. Its id must be new.
+  void add_given(Quantity q);
+
+  // Evaluates formula over the carried values of what it refers to, and appends the step.
+  // When `bound` holds a value for id, later steps carry that value instead of the
+  // computed one: that is how the checker re-runs a derivation on a student's numbers.
+  const Step& add_step(std::string id, std::string technique, std::string title,
+                       std::string symbol, ExprPtr formula, bool symbol_compound = false);
+
+  // Adds a sentence to the step just added.
+  void remark(std::string sentence);
+
+  const std::vector<Step>& steps() const { return steps_; }
+  const Step* find_step(const std::string& id) const;
+  const Quantity& quantity(const std::string& id) const;
+  bool has(const std::string& id) const { return quantities_.count(id) > 0; }
+
+  // The value later steps use: the bound value if any, else the rounded value under
+  // carry: displayed, else the full value.
+  Value carried(const std::string& id) const;
+
+  // How a quantity prints inside a formula.
+  RefText ref_text(const std::string& id) const;
+
+  // The value rounded and printed for display.
+  std::string display(const Value& v) const;
+
+  // Values that replace computed ones in later steps (a student's answers).
+  void bind(std::map<std::string, Value> bound) { bound_ = std::move(bound); }
+
+  // The title of the problem and the final results, set by the solver.
+  std::string title;
+  std::map<std::string, double> results;  // technique → I_P
+
+ private:
+  int decimals_;
+  Carry carry_;
+  std::vector<Step> steps_;
+  std::map<std::string, Quantity> quantities_;
+  std::map<std::string, Value> bound_;
+};
+
+// A vector in the notes' form "a\hat{i} + b\hat{j} + c\hat{k}", from component strings.
+// Components that are exactly "0" are left out; given vectors also drop unit coefficients
+// (\hat{i} + \hat{j} + \hat{k}), as the notes write them.
+std::string vector_latex(const std::vector<std::string>& components, bool drop_trivial);
+
+}  // namespace shadestep

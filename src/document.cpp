@@ -1,0 +1,60 @@
+#include "document.h"
+
+#include "commentary.h"
+#include "given.h"
+#include "latex.h"
+#include "numbers.h"
+#include "rich_text.h"
+#include "vertex_normals.h"
+
+namespace shadestep {
+
+namespace {
+
+nlohmann::json step_data(const Step& s, int number, const TextFormat& f) {
+  auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
+  nlohmann::json remarks = nlohmann::json::array();
+  for (const auto& r : s.remarks) remarks.push_back(rich(r));
+  return {{"id", s.id}, {"number", std::to_string(number)}, {"title", rich(s.title)},
+          {"equation", f.equation(s)}, {"remarks", remarks}};
+}
+
+}  // namespace
+
+nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFormat& f) {
+  auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
+  nlohmann::json doc;
+  doc["title"] = f.text(p.title);
+  if (p.statement) doc["statement"] = f.text(*p.statement);
+  doc["given"] = nlohmann::json::array();
+  for (const auto& item : describe_given(p)) doc["given"].push_back(rich(item));
+  doc["precision"] = f.text(describe_precision(p));
+
+  doc["given_steps"] = nlohmann::json::array();
+  int number = 0;
+  for (const auto& s : d.steps()) {
+    if (s.technique == "given") doc["given_steps"].push_back(step_data(s, ++number, f));
+  }
+
+  const std::string I_P = named_symbol("I", p.point.name);
+  doc["sections"] = nlohmann::json::array();
+  doc["results"] = nlohmann::json::array();
+  for (Technique t : p.techniques) {
+    const std::string name = technique_name(t);
+    nlohmann::json section{{"technique", name}, {"heading", f.text(technique_heading(t))},
+                           {"intro", f.text(technique_intro(t))}, {"drawback", f.text(technique_drawback(t))}};
+    section["steps"] = nlohmann::json::array();
+    number = 0;
+    for (const auto& s : d.steps()) {
+      if (s.technique == name) section["steps"].push_back(step_data(s, ++number, f));
+    }
+    const std::string value = format_fixed(d.results.at(name), p.decimals);
+    section["result"] = rich("By " + technique_phrase(t) + ", " + math(I_P + " = " + value) + ".");
+    doc["sections"].push_back(section);
+    doc["results"].push_back({{"technique", f.text(technique_heading(t))}, {"value", value}});
+  }
+  doc["result_symbol"] = f.inline_math(I_P);
+  return doc;
+}
+
+}  // namespace shadestep

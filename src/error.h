@@ -1,0 +1,26 @@
+// The one error type for bad input: it knows the file and the JSON pointer.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace shadestep {
+
+// Raised for anything wrong with what the user gave us; the CLI prints what() and exits 2.
+// what() is "FILE: POINTER: MESSAGE", or "FILE: MESSAGE" when no pointer applies.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string pointer, std::string message);
+
+  const std::string& file() const { return file_; }
+  const std::string& pointer() const { return pointer_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_, pointer_, message_;
+};
+
+// Exit statuses, one meaning each.
+enum ExitStatus { kExitOk = 0, kExitWrongAnswers = 1, kExitBadInput = 2 };
+
+}  // namespace shadestep

@@ -1,0 +1,51 @@
+#include "numbers.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace shadestep {
+
+std::string format_fixed(double x, int decimals) {
+  if (!std::isfinite(x)) return x != x ? "nan" : (x > 0 ? "\\infty" : "-\\infty");
+  // 15 significant digits: d.dddddddddddddde±XX.
+  const std::string sci = fmt::format("{:.14e}", std::fabs(x));
+  std::string digits = sci.substr(0, 1) + sci.substr(2, 14);
+  const int exponent = std::atoi(sci.c_str() + 17);
+  // digits[i] has place value 10^(exponent - i); keep places down to 10^-decimals.
+  const int keep = exponent + 1 + decimals;  // how many leading digits survive
+  std::string kept;
+  if (keep <= 0) {
+    // Everything is below the last kept place; only a leading digit ≥ 5 at exactly the
+    // next place can round up.
+    kept = (keep == 0 && digits[0] >= '5') ? "1" : "0";
+  } else {
+    kept = digits.substr(0, std::min<size_t>(keep, digits.size()));
+    while (static_cast<int>(kept.size()) < keep) kept += '0';
+    if (keep < static_cast<int>(digits.size()) && digits[keep] >= '5') {
+      int i = static_cast<int>(kept.size()) - 1;
+      while (i >= 0 && kept[i] == '9') kept[i--] = '0';
+      if (i >= 0) ++kept[i];
+      else kept.insert(kept.begin(), '1');
+    }
+  }
+  // kept is the integer round(|x|·10^decimals); place the decimal point.
+  while (static_cast<int>(kept.size()) <= decimals) kept.insert(kept.begin(), '0');
+  std::string out = kept.substr(0, kept.size() - decimals);
+  if (decimals > 0) out += "." + kept.substr(kept.size() - decimals);
+  const bool zero = out.find_first_not_of("0.") == std::string::npos;
+  return (x < 0 && !zero) ? "-" + out : out;
+}
+
+double round_to(double x, int decimals) {
+  if (!std::isfinite(x)) return x;
+  return std::strtod(format_fixed(x, decimals).c_str(), nullptr);
+}
+
+std::string format_given(double x) {
+  if (x == 0) return "0";  // never "-0"
+  return fmt::format("{}", x);
+}
+
+}  // namespace shadestep

@@ -1,0 +1,19 @@
+// The one way numbers are rounded and printed, so every renderer agrees to the digit.
+#pragma once
+
+#include <string>
+
+namespace shadestep {
+
+// x rounded to `decimals` places, half away from zero, as a decimal string ("-0.21", "4.20").
+// Rounding is done on the decimal digits of x (to 15 significant figures), so a value a
+// person computes as 4.525 rounds to 4.53 even though the double nearest to it is 4.52499….
+std::string format_fixed(double x, int decimals);
+
+// The value of format_fixed(x, decimals): what a person who writes the rounded number carries.
+double round_to(double x, int decimals);
+
+// A given number as the problem wrote it: the shortest decimal that reads back as x.
+std::string format_given(double x);
+
+}  // namespace shadestep

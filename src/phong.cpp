@@ -1,0 +1,59 @@
+#include "phong.h"
+
+#include <fmt/format.h>
+
+#include "error.h"
+#include "illumination.h"
+#include "interpolation.h"
+#include "quantities.h"
+#include "vertex_normals.h"
+
+namespace shadestep {
+
+double shade_phong(Derivation& d, const Problem& p) {
+  for (const auto& name : p.edge_vertices()) {
+    const std::string from_gouraud = "gouraud.Nhat_" + name;
+    if (d.has(from_gouraud)) {
+      d.add_step("phong.Nhat_" + name, "phong",
+                 fmt::format("The unit normal at vertex {} is the one found for Gouraud shading.", name),
+                 named_symbol("\\hat{N}", name), ref(from_gouraud));
+    } else {
+      vertex_normal(d, p, "phong", p.vertex(name));
+    }
+  }
+  const auto& [Q, R] = p.point.edges;
+  for (size_t i = 0; i < 2; ++i) {
+    const EdgePoint& e = p.point.edges[i];
+    const std::string ratio_words = e.from + e.name + "/" + e.from + e.to;
+    interpolate(d, p.weights,
+                {"phong.N_" + e.name, "phong",
+                 fmt::format("Phong shading interpolates normals, not intensities: the normal at {} "
+                             "from the unit normals at {} and {}.", e.name, e.from, e.to),
+                 named_symbol("N", e.name), "phong.Nhat_" + e.from, "phong.Nhat_" + e.to, e.from, e.to,
+                 quantities::ratio(i), ratio_words, i == 0});
+  }
+  const std::string& P = p.point.name;
+  const std::string span_words = Q.name + P + "/" + Q.name + R.name;
+  const std::string N = "phong.N_" + P, Nhat = "phong.Nhat_" + P;
+  interpolate(d, p.weights,
+              {N, "phong",
+               fmt::format("The normal at {} is interpolated along the scan line from those at {} and {}.",
+                           P, Q.name, R.name),
+               named_symbol("N", P), "phong.N_" + Q.name, "phong.N_" + R.name, Q.name, R.name,
+               quantities::span_ratio, span_words});
+  if (length(d.carried(N).v) < 1e-9) {
+    throw InputError(p.file, p.point.pointer,
+                     fmt::format("the interpolated Phong normal at {} has length 0, so it has no direction", P));
+  }
+  // An average of unit vectors is shorter than a unit vector whenever they differ: used as
+  // it is, it would scale down N·L and R, and so darken the point.
+  d.add_step(Nhat, "phong",
+             "An average of unit vectors is shorter than a unit vector, so the interpolated normal is "
+             "normalised again before the illumination model uses it.",
+             named_symbol("\\hat{N}", P), div(ref(N), length(ref(N))));
+  const std::string I = illuminate(d, p, {"phong", P, Nhat, named_symbol("\\hat{N}", P), "at " + P},
+                                   fmt::format("The illumination model, applied at {} itself, gives its intensity.", P));
+  return d.carried(I).s;
+}
+
+}  // namespace shadestep

@@ -1,0 +1,37 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+find_program(PYTHON3 python3 REQUIRED)
+find_program(NODE node REQUIRED)
+
+# Unit tests: one Catch2 binary, one file per unit (vec_test.cpp tests vec.h).
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(shadestep_tests main_test.cpp ${TEST_SOURCES})
+list(REMOVE_DUPLICATES TEST_SOURCES)
+target_link_libraries(shadestep_tests PRIVATE shadestep_core Catch2::Catch2)
+target_compile_definitions(shadestep_tests PRIVATE
+  SHADESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADESTEP_BINARY="$<TARGET_FILE:shadestep>")
+add_dependencies(shadestep_tests shadestep)
+catch_discover_tests(shadestep_tests)
+
+# End-to-end, for every problem a course would set:
+#   golden.*      the Markdown and JSON output, compared with reviewed files in tests/golden/;
+#   reference.*   every step value against an independent Python implementation of the spec;
+#   katex.*       every math span of the Markdown rendered by Debian's KaTeX.
+file(GLOB PROBLEMS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/problems/*.json)
+foreach(problem ${PROBLEMS})
+  get_filename_component(name ${problem} NAME_WE)
+  foreach(format md json)
+    add_test(NAME golden.${name}.${format}
+      COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:shadestep> -DPROBLEM=${problem}
+              -DFORMAT=${format} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${name}.${format}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
+  endforeach()
+  foreach(variant "" "--carry;displayed" "--weights;linear" "--weights;notes;--decimals;3")
+    string(REPLACE ";" "" suffix "${variant}")
+    string(REPLACE "--" "." suffix "${suffix}")
+    add_test(NAME reference.${name}${suffix}
+      COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare.py $<TARGET_FILE:shadestep> ${problem} ${variant})
+  endforeach()
+  add_test(NAME katex.${name}
+    COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/katex_check.js $<TARGET_FILE:shadestep> ${problem})
+endforeach()
