@@ -11,6 +11,7 @@
 #include "render_json.h"
 #include "render_markdown.h"
 #include "solver.h"
+#include "suggest.h"
 
 namespace shadestep {
 
@@ -66,6 +67,15 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   SolveArgs solve_args;
   add_solve(app, solve_args);
 
+  if (!args.empty() && !args[0].empty() && args[0][0] != '-') {
+    std::vector<std::string> commands;
+    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(sub->get_name());
+    if (std::find(commands.begin(), commands.end(), args[0]) == commands.end()) {
+      err << "shadestep: unknown command \"" << args[0] << "\"" << did_you_mean(args[0], commands)
+          << "\nRun 'shadestep --help' for usage.\n";
+      return kExitBadInput;
+    }
+  }
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   try {
     app.parse(reversed);

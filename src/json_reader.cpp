@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -30,12 +31,16 @@ std::string bare_parse_message(const std::string& what) {
   const auto colon = what.find(": ");
   std::string rest = colon == std::string::npos ? what : what.substr(colon + 2);
   if (rest.rfind("syntax error while parsing ", 0) == 0) rest = rest.substr(27);
-  return rest;
+  // The parser quotes what it last read, which may be any bytes: keep the line printable.
+  std::string printable;
+  for (unsigned char c : rest) {
+    if (c < 0x20 || c >= 0x7f) printable += fmt::format("\\x{:02X}", c);
+    else printable += static_cast<char>(c);
+  }
+  return printable;
 }
 
-struct TooDeep {
-  size_t offset;
-};
+struct TooDeep {};
 
 }  // namespace
 
@@ -48,7 +53,7 @@ json parse_json_text(const std::string& text, const std::string& file) {
   json::parser_callback_t limit = [](int depth, json::parse_event_t event, json&) {
     if (depth > kMaxJsonDepth &&
         (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
-      throw TooDeep{0};
+      throw TooDeep{};
     }
     return true;
   };
@@ -61,24 +66,30 @@ json parse_json_text(const std::string& text, const std::string& file) {
     throw InputError(file, "",
                      fmt::format("line {}, column {}: invalid JSON: {}", line, column,
                                  bare_parse_message(e.what())));
+  } catch (const json::out_of_range&) {
+    // Raised for a number too large for a double, such as 1e999.
+    throw InputError(file, "", "invalid JSON: a number is too large to represent");
   }
 }
 
 std::string read_input_file(const std::string& path) {
+  const std::string name = path == "-" ? "<stdin>" : path;
   std::string text;
   auto read_stream = [&](std::istream& in) {
     char buffer[1 << 16];
     while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
       text.append(buffer, static_cast<size_t>(in.gcount()));
       if (text.size() > kMaxInputBytes) {
-        throw InputError(path, "", fmt::format("larger than {} MiB", kMaxInputBytes >> 20));
+        throw InputError(name, "", fmt::format("larger than {} MiB", kMaxInputBytes >> 20));
       }
     }
-    if (in.bad()) throw InputError(path, "", "cannot be read");
+    if (in.bad()) throw InputError(name, "", "cannot be read");
   };
   if (path == "-") {
     read_stream(std::cin);
   } else {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot open the file");
     read_stream(in);

@@ -40,7 +40,9 @@ class Solver:
         if not self.displayed:
             return v
         q = Decimal(1).scaleb(-self.decimals)
-        return float(Decimal(repr(v)).quantize(q, rounding=ROUND_HALF_UP)) + 0.0
+        # The decimal value to 15 significant figures, as a person working in decimals has it:
+        # 3.095 is a tie that rounds up, although the nearest double is 3.09499999...
+        return float(Decimal(format(v, '.15g')).quantize(q, rounding=ROUND_HALF_UP)) + 0.0
 
     def step(self, sid, value, computed=True):
         value = self.rnd(value) if computed else [float(x) for x in value]

@@ -1,0 +1,152 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.h"
+
+using namespace shadestep;
+using namespace shadestep::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder under the system's temporary folder, removed at the end of the test.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "shadestep-test-XXXXXX").string();
+    path = mkdtemp(pattern.data());
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+const std::string kRogers = source_path("problems/rogers-surface.json");
+
+}  // namespace
+
+TEST_CASE("solve prints the Markdown solution and exits 0", "[cli]") {
+  const CliResult r = run({"solve", kRogers});
+  CHECK(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out.rfind("# Rogers' four-plane surface\n", 0) == 0);
+  CHECK(r.out.find("| Gouraud shading | 4.47 |") != std::string::npos);
+}
+
+TEST_CASE("solve --format json writes the derivation contract", "[cli]") {
+  const CliResult r = run({"solve", kRogers, "--format", "json"});
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["format"] == "shadestep-derivation/1");
+  CHECK(j["steps"][0]["id"] == "given.Lhat");
+  CHECK(j["results"]["phong"].get<double>() == Approx(4.4885).margin(1e-4));
+}
+
+TEST_CASE("flags override the problem's conventions", "[cli]") {
+  const auto j = nlohmann::json::parse(
+      run({"solve", kRogers, "--format", "json", "--weights", "linear", "--decimals", "4", "--carry", "displayed"}).out);
+  CHECK(j["decimals"] == 4);
+  CHECK(j["carry"] == "displayed");
+  for (const auto& step : j["steps"]) {
+    if (step["id"] == "gouraud.I_Q") CHECK(step["latex"].get<std::string>().find("(1 - u) I_{A} + u I_{B}") != std::string::npos);
+  }
+}
+
+TEST_CASE("solve reads the problem from standard input when FILE is -", "[cli]") {
+  // Through the real binary, since run_cli reads std::cin.
+  const std::string command = std::string(SHADESTEP_BINARY) + " solve - --format json < " + kRogers;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  CHECK(pclose(pipe) == 0);
+  CHECK(nlohmann::json::parse(out)["title"] == "Rogers' four-plane surface");
+}
+
+TEST_CASE("solve -o writes the whole output to the file and nothing to stdout", "[cli]") {
+  TempDir dir;
+  const CliResult r = run({"solve", kRogers, "-o", dir.file("rogers.md")});
+  CHECK(r.status == 0);
+  CHECK(r.out.empty());
+  CHECK(read(dir.file("rogers.md")) == run({"solve", kRogers}).out);
+  CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}) == 1);  // no temporary left
+}
+
+TEST_CASE("solve -o never overwrites the input", "[cli]") {
+  TempDir dir;
+  const std::string problem = dir.file("p.json");
+  fs::copy_file(kRogers, problem);
+  const CliResult r = run({"solve", problem, "-o", problem});
+  CHECK(r.status == 2);
+  CHECK(r.err == problem + ": refusing to write the output over the input file " + problem + "\n");
+  CHECK(read(problem) == read(kRogers));
+}
+
+TEST_CASE("bad input leaves no output file behind, old or half-written", "[cli]") {
+  TempDir dir;
+  const std::string bad = dir.file("bad.json"), out = dir.file("out.md");
+  write(bad, "{\"title\": 3}");
+  write(out, "previous");
+  const CliResult r = run({"solve", bad, "-o", out});
+  CHECK(r.status == 2);
+  CHECK(r.err == bad + ": /title: expected a string, got 3\n");
+  CHECK(read(out) == "previous");
+}
+
+TEST_CASE("an output into a missing folder is a clear error", "[cli]") {
+  const CliResult r = run({"solve", kRogers, "-o", "/nonexistent-folder/x.md"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "/nonexistent-folder/x.md: cannot create the output: No such file or directory\n");
+}
+
+TEST_CASE("usage errors exit 2 with one line and a pointer to --help", "[cli]") {
+  CHECK(run({}).status == 2);
+  const CliResult typo = run({"sovle", kRogers});
+  CHECK(typo.status == 2);
+  CHECK(typo.err == "shadestep: unknown command \"sovle\" (did you mean \"solve\"?)\nRun 'shadestep --help' for usage.\n");
+  const CliResult decimals = run({"solve", kRogers, "--decimals", "11"});
+  CHECK(decimals.status == 2);
+  CHECK(decimals.err.rfind("shadestep: --decimals: ", 0) == 0);
+  CHECK(run({"solve", kRogers, "--format", "docx"}).status == 2);
+  CHECK(run({"solve"}).status == 2);
+}
+
+TEST_CASE("a missing problem file is named", "[cli]") {
+  const CliResult r = run({"solve", "no-such-problem.json"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "no-such-problem.json: cannot open the file\n");
+}
+
+TEST_CASE("the options --help and --version exit 0", "[cli]") {
+  const CliResult help = run({"--help"});
+  CHECK(help.status == 0);
+  CHECK(help.out.find("solve") != std::string::npos);
+  const CliResult solve_help = run({"solve", "--help"});
+  CHECK(solve_help.status == 0);
+  CHECK(solve_help.out.find("--weights") != std::string::npos);
+  const CliResult version = run({"--version"});
+  CHECK(version.status == 0);
+  CHECK(version.out == std::string("shadestep ") + SHADESTEP_VERSION + "\n");
+}
+
+TEST_CASE("solve --template replaces the Markdown frame", "[cli]") {
+  TempDir dir;
+  const std::string tmpl = dir.file("frame.mustache");
+  write(tmpl, "Course CG101: {{{title}}}\n{{#results}}{{{technique}}}={{{value}}};{{/results}}\n");
+  const CliResult r = run({"solve", kRogers, "--template", tmpl});
+  CHECK(r.status == 0);
+  CHECK(r.out == "Course CG101: Rogers' four-plane surface\nFlat shading=3.86;Gouraud shading=4.47;Phong shading=4.49;\n");
+  write(tmpl, "{{#results}}unclosed");
+  const CliResult bad = run({"solve", kRogers, "--template", tmpl});
+  CHECK(bad.status == 2);
+  CHECK(bad.err.rfind(tmpl + ": invalid template: ", 0) == 0);
+}

@@ -1,0 +1,208 @@
+#include <catch2/catch.hpp>
+
+#include "json_reader.h"
+#include "test_support.h"
+
+using namespace shadestep;
+using namespace shadestep::testing;
+using nlohmann::json;
+
+TEST_CASE("a valid problem parses with the defaults of format 1", "[spec]") {
+  const Problem p = parse(simple_problem());
+  CHECK(p.title == "One polygon");
+  CHECK(p.attenuation.d == 0);
+  CHECK(p.attenuation.K == 1);
+  CHECK(p.weights == Weights::Linear);
+  CHECK(p.vertex_normals == VertexNormals::Sum);
+  CHECK(p.decimals == 2);
+  CHECK(p.carry == Carry::Exact);
+  CHECK(p.techniques.size() == 3);
+}
+
+TEST_CASE("a plane ax + by + cz + d = 0 has the normal (a, b, c)", "[spec]") {
+  json j = simple_problem();
+  j["faces"][0] = {{"name", "1"}, {"plane", {-2.25, 3.897, 10, -36.5}}};
+  const Problem p = parse(j);
+  CHECK(p.faces[0].normal.x == -2.25);
+  CHECK(p.faces[0].normal.y == 3.897);
+  CHECK(p.faces[0].normal.z == 10);
+  CHECK(p.faces[0].plane_d == -36.5);
+}
+
+TEST_CASE("vertices counter-clockwise give the normal towards the viewer (Newell)", "[spec]") {
+  json j = simple_problem();
+  // The unit square in the plane z = 2, counter-clockwise seen from +z: area 1, N = 2·(0, 0, 1).
+  j["faces"][0] = {{"name", "1"}, {"vertices", {{0, 0, 2}, {1, 0, 2}, {1, 1, 2}, {0, 1, 2}}}};
+  const Problem p = parse(j);
+  CHECK(p.faces[0].normal.x == 0);
+  CHECK(p.faces[0].normal.y == 0);
+  CHECK(p.faces[0].normal.z == 2);
+}
+
+TEST_CASE("techniques are solved in the order flat, Gouraud, Phong", "[spec]") {
+  json j = simple_problem();
+  j["techniques"] = {"phong", "flat"};
+  const Problem p = parse(j);
+  REQUIRE(p.techniques.size() == 2);
+  CHECK(p.techniques[0] == Technique::Flat);
+  CHECK(p.techniques[1] == Technique::Phong);
+}
+
+TEST_CASE("a number given as a string is rejected with its pointer", "[spec][errors]") {
+  json j = simple_problem();
+  j["material"]["ks"] = "0.8";
+  CHECK(parse_error(j) == "t.json: /material/ks: expected a number ≥ 0, got \"0.8\"");
+}
+
+TEST_CASE("an unknown key fails with a did-you-mean", "[spec][errors]") {
+  json j = simple_problem();
+  j["material"].erase("ks");
+  j["material"]["kS"] = 0.8;
+  CHECK(parse_error(j) == "t.json: /material/kS: unknown key \"kS\" (did you mean \"ks\"?)");
+  json top = simple_problem();
+  top["ambiant"] = 1;
+  CHECK(parse_error(top) == "t.json: /ambiant: unknown key \"ambiant\" (did you mean \"ambient\"?)");
+}
+
+TEST_CASE("a missing required key is named", "[spec][errors]") {
+  json j = simple_problem();
+  j.erase("viewer");
+  CHECK(parse_error(j) == "t.json: missing required key \"viewer\"");
+  json m = simple_problem();
+  m["material"].erase("n");
+  CHECK(parse_error(m) == "t.json: /material: missing required key \"n\"");
+}
+
+TEST_CASE("zero-length normals, lights and viewer are rejected", "[spec][errors]") {
+  json face = simple_problem();
+  face["faces"][0]["normal"] = {0, 0, 0};
+  CHECK(parse_error(face) == "t.json: /faces/0/normal: expected a vector of non-zero length, got [0, 0, 0]");
+  json light = simple_problem();
+  light["lights"][0]["direction"] = {0, 0, 0};
+  CHECK(parse_error(light) == "t.json: /lights/0/direction: expected a vector of non-zero length, got [0, 0, 0]");
+  json viewer = simple_problem();
+  viewer["viewer"] = {0, 0, 0};
+  CHECK(parse_error(viewer) == "t.json: /viewer: expected a vector of non-zero length, got [0, 0, 0]");
+  json plane = simple_problem();
+  plane["faces"][0] = {{"name", "1"}, {"plane", {0, 0, 0, 5}}};
+  CHECK(parse_error(plane) == "t.json: /faces/0/plane: the plane's normal (a, b, c) has length 0");
+}
+
+TEST_CASE("vectors and planes need the right count of numbers", "[spec][errors]") {
+  json v = simple_problem();
+  v["viewer"] = {1, 1};
+  CHECK(parse_error(v) == "t.json: /viewer: expected 3 numbers, got [1, 1]");
+  json plane = simple_problem();
+  plane["faces"][0] = {{"name", "1"}, {"plane", {0, 0, 2}}};
+  CHECK(parse_error(plane) == "t.json: /faces/0/plane: expected 4 numbers, got [0, 0, 2]");
+  json text = simple_problem();
+  text["viewer"] = {1, "1", 1};
+  CHECK(parse_error(text) == "t.json: /viewer: expected 3 numbers, got [1, \"1\", 1]");
+}
+
+TEST_CASE("a face by vertices needs three points that enclose an area", "[spec][errors]") {
+  json two = simple_problem();
+  two["faces"][0] = {{"name", "1"}, {"vertices", {{0, 0, 0}, {1, 0, 0}}}};
+  CHECK(parse_error(two) ==
+        "t.json: /faces/0/vertices: expected an array of at least 3 points [x, y, z], got [[0, 0, 0], [1, 0, 0]]");
+  json line = simple_problem();
+  line["faces"][0] = {{"name", "1"}, {"vertices", {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}}};
+  CHECK(parse_error(line) == "t.json: /faces/0/vertices: the points enclose no area, so they define no normal");
+}
+
+TEST_CASE("a face needs exactly one route to its normal", "[spec][errors]") {
+  json j = simple_problem();
+  j["faces"][0]["plane"] = {0, 0, 1, 0};
+  CHECK(parse_error(j) == "t.json: /faces/0: a face needs exactly one of \"normal\", \"plane\" or \"vertices\"");
+}
+
+TEST_CASE("names that are not defined are rejected with a suggestion", "[spec][errors]") {
+  json face = simple_problem();
+  face["vertices"][1]["faces"] = {"l"};
+  CHECK(parse_error(face) == "t.json: /vertices/1/faces/0: no face is named \"l\" (did you mean \"1\"?)");
+  json vertex = simple_problem();
+  vertex["point"]["edges"][1]["to"] = "D";
+  CHECK(parse_error(vertex) == "t.json: /point/edges/1/to: no vertex is named \"D\" (did you mean \"A\"?)");
+  json point_face = simple_problem();
+  point_face["point"]["face"] = "2";
+  CHECK(parse_error(point_face) == "t.json: /point/face: no face is named \"2\" (did you mean \"1\"?)");
+}
+
+TEST_CASE("duplicate names are rejected", "[spec][errors]") {
+  json j = simple_problem();
+  j["vertices"][2]["name"] = "A";
+  CHECK(parse_error(j) == "t.json: /vertices/2/name: the name \"A\" is used twice");
+  json point = simple_problem();
+  point["point"]["edges"][0]["name"] = "B";
+  CHECK(parse_error(point) == "t.json: /point/edges/0/name: the name \"B\" is used twice");
+}
+
+TEST_CASE("ratios outside [0, 1] are rejected", "[spec][errors]") {
+  json j = simple_problem();
+  j["point"]["edges"][0]["ratio"] = 1.5;
+  CHECK(parse_error(j) == "t.json: /point/edges/0/ratio: expected a ratio from 0 to 1, got 1.5");
+  json span = simple_problem();
+  span["point"]["span_ratio"] = -0.1;
+  CHECK(parse_error(span) == "t.json: /point/span_ratio: expected a ratio from 0 to 1, got -0.1");
+}
+
+TEST_CASE("attenuation with d + K not positive is rejected", "[spec][errors]") {
+  json j = simple_problem();
+  j["attenuation"] = {{"d", 0}, {"K", 0}};
+  CHECK(parse_error(j) == "t.json: /attenuation: d + K must be greater than 0, got 0 + 0");
+}
+
+TEST_CASE("choices outside their list are rejected with a suggestion", "[spec][errors]") {
+  json j = simple_problem();
+  j["conventions"] = {{"weights", "note"}};
+  CHECK(parse_error(j) ==
+        "t.json: /conventions/weights: expected \"linear\" or \"notes\", got \"note\" (did you mean \"notes\"?)");
+  json t = simple_problem();
+  t["techniques"] = {"gourad"};
+  CHECK(parse_error(t) ==
+        "t.json: /techniques/0: expected \"flat\", \"gouraud\" or \"phong\", got \"gourad\" (did you mean \"gouraud\"?)");
+  json d = simple_problem();
+  d["precision"] = {{"decimals", 11}};
+  CHECK(parse_error(d) == "t.json: /precision/decimals: expected a whole number from 0 to 10, got 11");
+}
+
+TEST_CASE("numbers too large for an exercise are rejected", "[spec][errors]") {
+  json j = simple_problem();
+  j["ambient"] = 1e300;
+  CHECK(parse_error(j) == "t.json: /ambient: 1e+300 is out of range (at most 1e9 in size)");
+}
+
+TEST_CASE("normals that cancel at a vertex are rejected", "[spec][errors]") {
+  json j = simple_problem();
+  j["faces"].push_back({{"name", "2"}, {"normal", {0, 0, -1}}});
+  j["vertices"][0]["faces"] = {"1", "2"};
+  CHECK(parse_error(j) == "t.json: /vertices/0: the normals at vertex A add up to zero length");
+}
+
+TEST_CASE("an interpolated Phong normal of length 0 is rejected", "[spec][errors]") {
+  json j = simple_problem();
+  j["techniques"] = {"phong"};
+  j["vertices"][0] = {{"name", "A"}, {"normal", {0, 0, 1}}};
+  j["vertices"][1] = {{"name", "B"}, {"normal", {0, 0, -1}}};
+  j["point"]["edges"][1] = {{"name", "R"}, {"from", "A"}, {"to", "B"}, {"ratio", 0.5}};
+  CHECK(parse_error(j) == "t.json: /point: the interpolated Phong normal at P has length 0, so it has no direction");
+}
+
+TEST_CASE("JSON that is not a problem is rejected with where it went wrong", "[spec][errors]") {
+  auto text_error = [](const std::string& text) {
+    try {
+      parse_problem(parse_json_text(text, "t.json"), "t.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(text_error("") == "t.json: the file is empty; expected a JSON object");
+  CHECK(text_error(" \n ") == "t.json: the file is empty; expected a JSON object");
+  CHECK(text_error("[]") == "t.json: expected an object, got []");
+  CHECK(text_error("{\"title\": \"x\",\n  \"faces\": [1,}") ==
+        "t.json: line 2, column 15: invalid JSON: value - unexpected '}'; expected '[', '{', or a literal");
+  CHECK(text_error("{\"ambient\": 1e999}") == "t.json: invalid JSON: a number is too large to represent");
+  CHECK(text_error(std::string(100000, '[') + std::string(100000, ']')) == "t.json: JSON nested deeper than 64 levels");
+  CHECK(text_error("\xff\xfe") == "t.json: line 1, column 1: invalid JSON: value - invalid literal; last read: '\\xFF'");
+}

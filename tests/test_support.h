@@ -1,0 +1,68 @@
+// Helpers shared by the unit tests: a small valid problem to vary, and running the CLI.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "derivation.h"
+#include "error.h"
+#include "spec.h"
+#include "solver.h"
+
+namespace shadestep::testing {
+
+// One flat polygon facing +z lit from +z and seen from +z, with a triangle A, B, C on it:
+// every dot product is 1, so I = I_a k_a + I_l (k_d + k_s) = 0.1 + 10 (0.5 + 0.4) = 9.1.
+inline nlohmann::json simple_problem() {
+  return nlohmann::json::parse(R"({
+    "title": "One polygon",
+    "faces": [{"name": "1", "normal": [0, 0, 1]}],
+    "vertices": [{"name": "A", "faces": ["1"]}, {"name": "B", "faces": ["1"]}, {"name": "C", "faces": ["1"]}],
+    "lights": [{"direction": [0, 0, 1], "intensity": 10}],
+    "ambient": 1,
+    "viewer": [0, 0, 1],
+    "material": {"ka": 0.1, "kd": 0.5, "ks": 0.4, "n": 3},
+    "point": {"name": "P", "face": "1",
+              "edges": [{"name": "Q", "from": "A", "to": "B", "ratio": 0.5},
+                        {"name": "R", "from": "A", "to": "C", "ratio": 0.5}],
+              "span_ratio": 0.5}
+  })");
+}
+
+inline Problem parse(const nlohmann::json& j) { return parse_problem(j, "t.json"); }
+
+// The message of the InputError that parsing j raises, or "" if it parses.
+inline std::string parse_error(const nlohmann::json& j) {
+  try {
+    solve(parse(j));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+inline std::string source_path(const std::string& relative) {
+  return std::string(SHADESTEP_SOURCE_DIR) + "/" + relative;
+}
+
+inline Problem load(const std::string& problem) { return load_problem(source_path("problems/" + problem)); }
+
+struct CliResult {
+  int status;
+  std::string out, err;
+};
+
+inline CliResult run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int status = run_cli(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+inline double value_of(const Derivation& d, const std::string& id) { return d.carried(id).s; }
+inline Vec3 vector_of(const Derivation& d, const std::string& id) { return d.carried(id).v; }
+
+}  // namespace shadestep::testing
