@@ -18,7 +18,7 @@ struct Face {
   enum class Given { Normal, Plane, Vertices };
   std::string name;
   Given given = Given::Normal;
-  Vec3 normal;                // Normal and Plane: (a, b, c); Vertices: filled in by the solver
+  Vec3 normal;                // Normal and Plane: (a, b, c); Vertices: Newell's Σ P_i × P_(i+1)
   double plane_d = 0;         // Plane: the d of ax + by + cz + d = 0
   std::vector<Vec3> corners;  // Vertices: counter-clockwise seen from the front
   std::string pointer;
