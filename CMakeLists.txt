@@ -18,6 +18,9 @@ find_package(CLI11 REQUIRED)
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHADESTEP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s <regex> (used by
+  # Catch2) when AddressSanitizer instruments it; the plain build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
