@@ -30,7 +30,8 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED_CPP} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
           "-DFILES=${TEMPLATE_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_templates.cmake
   DEPENDS ${TEMPLATE_FILES} cmake/embed_templates.cmake
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  VERBATIM)
 
 # One concept per file in src/; main.cpp is the executable, the rest is the library.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)

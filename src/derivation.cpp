@@ -89,7 +89,8 @@ const Step& Derivation::add_step(std::string id, std::string technique, std::str
   const RefTextLookup text = [this](const std::string& r) { return ref_text(r); };
 
   Step step{id, std::move(technique), std::move(title), symbol, formula, value, {},
-            render_symbolic(formula, text), render_substituted(formula, text), display(value)};
+            render_symbolic(formula, text), render_substituted(formula, text), display(value),
+            render_terms(formula, text, false), render_terms(formula, text, true)};
   Quantity q{id, std::move(symbol), symbol_compound, value, false};
   if (!quantities_.emplace(id, q).second) throw std::logic_error("step defined twice: " + id);
   steps_.push_back(std::move(step));

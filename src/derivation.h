@@ -35,6 +35,8 @@ struct Step {
   std::string symbolic;     // the formula in symbols
   std::string substituted;  // with the numbers put in
   std::string result;       // the value, rounded for display
+  // symbolic and substituted split into their top-level terms (see render_terms).
+  std::vector<std::string> symbolic_terms, substituted_terms;
 };
 
 // What a person writes down for an equation: symbol = symbolic = substituted = result,

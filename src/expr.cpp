@@ -52,14 +52,8 @@ class Renderer {
         return {"\\left[" + render(e->args[0]).text + "\\right]", kAtom};
       case Op::Add:
       case Op::Sub: {
-        // Each vector in a sum of vectors is bracketed, the first too, so the terms line up.
-        const Piece first = render(e->args[0]);
-        std::string s = first.vector ? paren(first, kDotLike) : first.text;
-        for (size_t i = 1; i < e->args.size(); ++i) {
-          const Piece p = render(e->args[i]);
-          // A vector or a negative number after + or − is bracketed, so each term stays visible.
-          s += (e->op == Op::Add ? " + " : " - ") + paren(p, kDotLike);
-        }
+        std::string s;
+        for (const auto& t : terms(e)) s += t;
         return {s, kSum};
       }
       case Op::Mul: {
@@ -99,6 +93,21 @@ class Renderer {
     throw std::logic_error("unknown expression operator");
   }
 
+  // The terms of a sum as printed, each after the first with its sign: "a", " + b", " - c".
+  // Anything else is one term.
+  std::vector<std::string> terms(const ExprPtr& e) const {
+    if (e->op != Op::Add && e->op != Op::Sub) return {render(e).text};
+    // Each vector in a sum of vectors is bracketed, the first too, so the terms line up.
+    const Piece first = render(e->args[0]);
+    std::vector<std::string> out{first.vector ? paren(first, kDotLike) : first.text};
+    for (size_t i = 1; i < e->args.size(); ++i) {
+      const Piece p = render(e->args[i]);
+      // A vector or a negative number after + or − is bracketed, so each term stays visible.
+      out.push_back((e->op == Op::Add ? " + " : " - ") + paren(p, kDotLike));
+    }
+    return out;
+  }
+
  private:
   const RefTextLookup& lookup_;
   bool substituted_;
@@ -130,6 +139,10 @@ std::string render_symbolic(const ExprPtr& e, const RefTextLookup& lookup) {
 
 std::string render_substituted(const ExprPtr& e, const RefTextLookup& lookup) {
   return Renderer(lookup, true).render(e).text;
+}
+
+std::vector<std::string> render_terms(const ExprPtr& e, const RefTextLookup& lookup, bool substituted) {
+  return Renderer(lookup, substituted).terms(e);
 }
 
 }  // namespace shadestep

@@ -148,5 +148,9 @@ using RefTextLookup = std::function<RefText(const std::string&)>;
 std::string render_symbolic(const ExprPtr& e, const RefTextLookup& lookup);
 // The same formula with every quantity replaced by its number.
 std::string render_substituted(const ExprPtr& e, const RefTextLookup& lookup);
+// The top-level terms of either form, each after the first with its sign (" + b", " - c"),
+// so that a line too wide for the page can be broken before a sign; joined, they are the
+// whole form. A formula that is not a sum is one term.
+std::vector<std::string> render_terms(const ExprPtr& e, const RefTextLookup& lookup, bool substituted);
 
 }  // namespace shadestep
