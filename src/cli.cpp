@@ -3,12 +3,17 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
 #include "error.h"
+#include "figure.h"
 #include "output_file.h"
+#include "pdf.h"
 #include "render_json.h"
+#include "render_latex.h"
 #include "render_markdown.h"
 #include "solver.h"
 
@@ -16,25 +21,46 @@ namespace shadestep {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 struct SolveArgs {
-  std::string file;
+  std::vector<std::string> files;
   std::string format = "md";
   std::string output;
   std::optional<int> decimals;
   std::string carry, weights, template_path;
+  bool fragment = false;
+  std::string part = "both";
+  std::string figures;
+  std::optional<std::string> title, course, date;
+  CLI::Option* format_option = nullptr;
 };
 
 void add_solve(CLI::App& app, SolveArgs& a) {
-  CLI::App* solve = app.add_subcommand("solve", "Write the worked solution of a problem");
-  solve->add_option("FILE", a.file, "Problem file (JSON); - reads standard input")->required();
-  solve->add_option("--format", a.format, "Output format")->check(CLI::IsMember({"md", "json"}))->default_str("md");
-  solve->add_option("-o,--output", a.output, "Write to this file instead of standard output");
+  CLI::App* solve = app.add_subcommand("solve", "Write the worked solution of a problem, or a problem set of several");
+  solve->add_option("FILE", a.files, "Problem files (JSON); - reads standard input")->required();
+  a.format_option = solve->add_option("--format", a.format, "Output format")
+                        ->check(CLI::IsMember({"md", "json", "tex"}))
+                        ->default_str("md");
+  solve->add_option("-o,--output", a.output, "Write to this file instead of standard output; a .pdf is typeset by pdflatex");
   solve->add_option("--decimals", a.decimals, "Decimal places shown (overrides the problem)")->check(CLI::Range(0, 10));
   solve->add_option("--carry", a.carry, "Later steps use exact or displayed values")
       ->check(CLI::IsMember({"exact", "displayed"}));
   solve->add_option("--weights", a.weights, "Interpolation weights: linear, or as in the notes")
       ->check(CLI::IsMember({"linear", "notes"}));
   solve->add_option("--template", a.template_path, "Mustache template to use instead of the built-in frame");
+  solve->add_flag("--fragment", a.fragment, "LaTeX: the body alone, for \\input into your own document");
+  solve->add_option("--part", a.part, "The question a student sees, the worked answer, or both")
+      ->check(CLI::IsMember({"statement", "solution", "both"}))
+      ->default_str("both");
+  solve->add_option("--figures", a.figures, "Markdown: write one SVG figure per problem into this folder and link it");
+  solve->add_option("--title", a.title, "Title of the document (default: the problem's, or a set's)");
+  solve->add_option("--course", a.course, "Course line under the title");
+  solve->add_option("--date", a.date, "Date line under the title");
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 void emit(const std::string& content, const std::string& output, const std::vector<std::string>& inputs,
@@ -43,17 +69,85 @@ void emit(const std::string& content, const std::string& output, const std::vect
   else write_file_atomically(output, content, inputs);
 }
 
-int run_solve(const SolveArgs& a, std::ostream& out) {
+// The SVG files for --figures DIR: DIR/STEM.svg after each problem file, made unique.
+std::vector<std::string> figure_paths(const std::vector<std::string>& files, const std::string& dir) {
+  std::vector<std::string> paths;
+  for (const auto& file : files) {
+    const std::string stem = file == "-" ? "problem" : fs::path(file).stem().string();
+    std::string path = (fs::path(dir) / (stem + ".svg")).string();
+    for (int n = 2; std::find(paths.begin(), paths.end(), path) != paths.end(); ++n) {
+      path = (fs::path(dir) / (stem + "-" + std::to_string(n) + ".svg")).string();
+    }
+    paths.push_back(path);
+  }
+  return paths;
+}
+
+// path as a link from the folder of the Markdown output (the working folder for stdout).
+std::string relative_link(const std::string& path, const std::string& output) {
+  const fs::path base = output.empty() || output == "-" ? fs::current_path() : fs::absolute(output).parent_path();
+  return fs::absolute(path).lexically_normal().lexically_relative(base.lexically_normal()).generic_string();
+}
+
+int run_solve(SolveArgs a, std::ostream& out) {
+  const bool pdf = ends_with(a.output, ".pdf");
+  const bool format_given = a.format_option->count() > 0;
+  if ((pdf || a.fragment) && !format_given) a.format = "tex";
+  if (pdf && a.format != "tex") throw InputError(a.output, "", "a PDF is typeset from LaTeX: use --format tex");
+  if (pdf && a.fragment) throw InputError(a.output, "", "a fragment is not a whole document and cannot be typeset alone");
+  if (a.fragment && a.format != "tex") throw InputError(a.files[0], "", "--fragment is for --format tex");
+
   SolveOptions options;
   options.decimals = a.decimals;
   if (!a.carry.empty()) options.carry = a.carry == "exact" ? Carry::Exact : Carry::Displayed;
   if (!a.weights.empty()) options.weights = a.weights == "linear" ? Weights::Linear : Weights::Notes;
-  const Problem problem = apply_options(load_problem(a.file), options);
-  const Derivation derivation = solve(problem);
+  std::vector<Problem> problems;
+  std::vector<Derivation> derivations;
+  for (const auto& file : a.files) {
+    problems.push_back(apply_options(load_problem(file), options));
+    derivations.push_back(solve(problems.back()));
+  }
+  std::vector<std::string> inputs = a.files;
+  inputs.push_back(a.template_path);
+
   std::string content;
-  if (a.format == "json") content = derivation_json(derivation).dump(2) + "\n";
-  else content = render_markdown(problem, derivation, a.template_path.empty() ? std::nullopt : std::optional(a.template_path));
-  emit(content, a.output, {a.file, a.template_path}, out);
+  if (a.format == "json") {
+    if (derivations.size() == 1) {
+      content = derivation_json(derivations[0]).dump(2) + "\n";
+    } else {
+      nlohmann::json all = nlohmann::json::array();
+      for (const auto& d : derivations) all.push_back(derivation_json(d));
+      content = all.dump(2) + "\n";
+    }
+    emit(content, a.output, inputs, out);
+    return kExitOk;
+  }
+
+  const std::vector<std::string> svgs = a.figures.empty() ? std::vector<std::string>{} : figure_paths(a.files, a.figures);
+  if (!a.figures.empty()) {
+    std::error_code ec;
+    fs::create_directories(a.figures, ec);
+    if (ec) throw InputError(a.figures, "", "cannot create the folder for the figures: " + ec.message());
+    for (size_t i = 0; i < problems.size(); ++i) {
+      write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
+    }
+  }
+  std::vector<DocumentProblem> entries;
+  for (size_t i = 0; i < problems.size(); ++i) {
+    std::string figure;
+    if (a.format == "tex") figure = figure_tikz(figure_layout(problems[i]));
+    else if (!svgs.empty()) figure = markdown_figure(problems[i], relative_link(svgs[i], a.output));
+    entries.push_back({&problems[i], &derivations[i], figure});
+  }
+  DocumentOptions document;
+  document.part = a.part == "statement" ? Part::Statement : a.part == "solution" ? Part::Solution : Part::Both;
+  document.title = a.title;
+  document.course = a.course;
+  document.date = a.date;
+  const std::optional<std::string> tmpl = a.template_path.empty() ? std::nullopt : std::optional(a.template_path);
+  content = a.format == "tex" ? render_latex(entries, document, a.fragment, tmpl) : render_markdown(entries, document, tmpl);
+  if (pdf) content = typeset_pdf(content, a.output);
+  emit(content, a.output, inputs, out);
   return kExitOk;
 }
 

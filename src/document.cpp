@@ -25,7 +25,8 @@ nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFo
   auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
   nlohmann::json doc;
   doc["title"] = f.text(p.title);
-  if (p.statement) doc["statement"] = f.text(*p.statement);
+  doc["statement"] = p.statement ? f.text(*p.statement) : rich(compose_statement(p));
+  doc["statement_composed"] = !p.statement.has_value();
   doc["given"] = nlohmann::json::array();
   for (const auto& item : describe_given(p)) doc["given"].push_back(rich(item));
   doc["precision"] = f.text(describe_precision(p));
@@ -54,6 +55,30 @@ nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFo
     doc["results"].push_back({{"technique", f.text(technique_heading(t))}, {"value", value}});
   }
   doc["result_symbol"] = f.inline_math(I_P);
+  return doc;
+}
+
+nlohmann::json document_set_data(const std::vector<DocumentProblem>& problems, const DocumentOptions& o,
+                                 const TextFormat& f) {
+  const bool set = problems.size() > 1;
+  std::string title;
+  if (o.title) title = *o.title;
+  else if (!set && !problems.empty()) title = problems[0].problem->title;
+  else title = o.part == Part::Statement ? "Problems" : o.part == Part::Solution ? "Solutions" : "Problems and solutions";
+  nlohmann::json doc{{"title", f.text(title)},
+                     {"set", set},
+                     {"statement_part", o.part != Part::Solution},
+                     {"solution_part", o.part != Part::Statement}};
+  if (o.course) doc["course"] = f.text(*o.course);
+  if (o.date) doc["date"] = f.text(*o.date);
+  doc["problems"] = nlohmann::json::array();
+  for (size_t i = 0; i < problems.size(); ++i) {
+    nlohmann::json data = document_data(*problems[i].problem, *problems[i].derivation, f);
+    data["number"] = std::to_string(i + 1);
+    if (set) data["heading"] = "Problem " + std::to_string(i + 1) + ": " + data["title"].get<std::string>();
+    if (!problems[i].figure.empty()) data["figure"] = problems[i].figure;
+    doc["problems"].push_back(std::move(data));
+  }
   return doc;
 }
 

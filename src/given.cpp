@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "derivation.h"
 #include "latex.h"
 #include "numbers.h"
@@ -111,6 +113,29 @@ std::vector<std::string> describe_given(const Problem& p) {
                             ratio("u", Q.from, Q.name, Q.to, Q.ratio), ratio("w", R.from, R.name, R.to, R.ratio),
                             ratio("t", Q.name, P, R.name, p.point.span_ratio)));
   return out;
+}
+
+std::string compose_statement(const Problem& p) {
+  std::string s;
+  for (const auto& sentence : describe_given(p)) s += (s.empty() ? "" : " ") + sentence;
+  const bool averaged = std::any_of(p.vertices.begin(), p.vertices.end(), [](const Vertex& v) { return !v.normal; });
+  if (averaged) {
+    s += p.vertex_normals == VertexNormals::Sum
+             ? " Take the normal at a vertex as the sum of the normals of the polygons that meet there."
+             : " Take the normal at a vertex as the sum of the unit normals of the polygons that meet there.";
+  }
+  // The weights change the answer, so the question says which end gets u.
+  const auto& Q = p.point.edges[0];
+  const std::string XQ = quantities::subscript("X", latex_name(Q.name)), XA = quantities::subscript("X", latex_name(Q.from)),
+                    XB = quantities::subscript("X", latex_name(Q.to));
+  s += " Interpolate any quantity X as " +
+       math(p.weights == Weights::Linear ? XQ + " = (1 - u) " + XA + " + u " + XB : XQ + " = u " + XA + " + (1 - u) " + XB) +
+       ", and likewise along the other edge and the scan line.";
+  std::vector<std::string> names;
+  for (Technique t : p.techniques) names.push_back(t == Technique::Flat ? "flat" : t == Technique::Gouraud ? "Gouraud" : "Phong");
+  s += fmt::format(" Calculate the intensity at {} by {} shading, to {} decimal place{}.", p.point.name, names_list(names),
+                   p.decimals, p.decimals == 1 ? "" : "s");
+  return s;
 }
 
 }  // namespace shadestep

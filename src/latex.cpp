@@ -1,12 +1,43 @@
 #include "latex.h"
 
 #include <cctype>
+#include <string_view>
 
 namespace shadestep {
 
+namespace {
+
+// Characters beyond Latin-1 that the program's own sentences use, and pdflatex's utf8
+// input does not know, as text-mode commands.
+struct Symbol {
+  std::string_view utf8, latex;
+};
+constexpr Symbol kSymbols[] = {
+    {"\u2212", "\\textminus{}"},        {"\u00b1", "\\textpm{}"},           {"\u00b7", "\\textperiodcentered{}"},
+    {"\u2265", "\\ensuremath{\\geq}"}, {"\u2264", "\\ensuremath{\\leq}"}, {"\u00d7", "\\texttimes{}"},
+    {"\u2013", "--"},                   {"\u2014", "---"},                  {"\u2019", "'"},
+};
+
+}  // namespace
+
 std::string latex_escape_text(const std::string& text) {
   std::string out;
-  for (char c : text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      const Symbol* hit = nullptr;
+      for (const auto& sym : kSymbols) {
+        if (text.compare(i, sym.utf8.size(), sym.utf8) == 0) hit = &sym;
+      }
+      if (hit) {
+        out += hit->latex;
+        i += hit->utf8.size() - 1;
+      } else {
+        out += c;  // pdflatex's utf8 input sets Latin letters and accents
+      }
+      continue;
+    }
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') continue;  // TeX rejects control characters
     switch (c) {
       case '#': case '$': case '%': case '&': case '_': case '{': case '}':
         out += '\\';
