@@ -35,3 +35,26 @@ foreach(problem ${PROBLEMS})
   add_test(NAME katex.${name}
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/katex_check.js $<TARGET_FILE:shadestep> ${problem})
 endforeach()
+
+# LaTeX, PDF and figures (tests/latex_check.py; pdflatex, pdftotext and xmllint):
+#   latex.NAME.{statement,solution,fragment}  typeset with no error, undefined reference or
+#                                             overfull box wider than 5 pt;
+#   latex.set                                 one problem set of every problem;
+#   statement-numbers.NAME                    no result or vertex intensity in the statement;
+#   svg.NAME                                  the figure parses as XML and the Markdown links it;
+#   latex.specials, pdf.failure               escaping, and failed pdflatex runs.
+set(LATEX_CHECK ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/latex_check.py)
+foreach(problem ${PROBLEMS})
+  get_filename_component(name ${problem} NAME_WE)
+  foreach(mode statement solution fragment)
+    add_test(NAME latex.${name}.${mode} COMMAND ${LATEX_CHECK} compile $<TARGET_FILE:shadestep> ${mode} ${problem})
+  endforeach()
+  add_test(NAME statement-numbers.${name} COMMAND ${LATEX_CHECK} statement-numbers $<TARGET_FILE:shadestep> ${problem})
+  add_test(NAME svg.${name} COMMAND ${LATEX_CHECK} svg $<TARGET_FILE:shadestep> ${problem})
+endforeach()
+add_test(NAME latex.set COMMAND ${LATEX_CHECK} compile $<TARGET_FILE:shadestep> both ${PROBLEMS})
+add_test(NAME latex.set.statement COMMAND ${LATEX_CHECK} compile $<TARGET_FILE:shadestep> statement ${PROBLEMS})
+add_test(NAME latex.specials
+  COMMAND ${LATEX_CHECK} specials $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json)
+add_test(NAME pdf.failure
+  COMMAND ${LATEX_CHECK} pdf-failure $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json)

@@ -1,0 +1,257 @@
+#!/usr/bin/env python3
+"""End-to-end checks of shadestep's LaTeX, PDF and figure output (Python 3 standard library,
+pdflatex, pdftotext and xmllint). Usage: latex_check.py CHECK SHADESTEP [ARGS...]
+
+  compile SHADESTEP statement|solution|fragment PROBLEM...  typeset --format tex --part …
+      (fragment: --fragment inside a minimal wrapper built from the fragment's own package
+      list); several problems make one problem set. Fails on any LaTeX error, undefined
+      reference or overfull box wider than 5 pt.
+  specials SHADESTEP PROBLEM   a copy of PROBLEM whose title, statement and names hold every
+      LaTeX special and \\input/\\write18, typeset with -o FILE.pdf; pdftotext must show them
+      literally, and nothing may have run.
+  statement-numbers SHADESTEP PROBLEM   no result and no vertex intensity at the displayed
+      precision may appear in --part statement (Markdown and LaTeX, with the problem's
+      statement and with one composed from the data).
+  svg SHADESTEP PROBLEM        --figures writes an SVG that xmllint accepts, and the Markdown
+      links it by a path relative to the Markdown file.
+  pdf-failure SHADESTEP PROBLEM   a LaTeX error, or no pdflatex, exits 2 with one line naming
+      the output and the first LaTeX error, and leaves no PDF and no temporary folder.
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+PDFLATEX = ["pdflatex", "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error"]
+
+
+def fail(message):
+    sys.exit("FAIL: " + message)
+
+
+def run(cmd, **kw):
+    return subprocess.run(cmd, capture_output=True, text=True, **kw)
+
+
+def solve(binary, args):
+    proc = run([binary, "solve", *args])
+    if proc.returncode != 0:
+        fail(f"shadestep solve {' '.join(args)} exited {proc.returncode}: {proc.stderr.strip()}")
+    return proc.stdout
+
+
+def log_problems(log):
+    """Errors, undefined references and overfull boxes wider than 5 pt in a pdflatex log."""
+    found = [line for line in log.splitlines() if line.startswith("! ")]
+    found += [line for line in log.splitlines() if re.search(r"undefined|Undefined", line)]
+    for m in re.finditer(r"Overfull \\[hv]box \(([0-9.]+)pt too (?:wide|high)\)[^\n]*", log):
+        if float(m.group(1)) > 5:
+            found.append(m.group(0))
+    return found
+
+
+def typeset(tex, folder, name="document"):
+    path = os.path.join(folder, name + ".tex")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(tex)
+    proc = run(PDFLATEX + [name + ".tex"], cwd=folder, stdin=subprocess.DEVNULL)
+    with open(os.path.join(folder, name + ".log"), encoding="utf-8", errors="replace") as f:
+        log = f.read()
+    problems = log_problems(log)
+    if proc.returncode != 0 or problems:
+        fail(f"pdflatex (exit {proc.returncode}) on {path}:\n  " + "\n  ".join(problems or ["no PDF"]))
+    return os.path.join(folder, name + ".pdf")
+
+
+def fragment_wrapper(fragment):
+    """A minimal document loading exactly the packages the fragment's top comment lists."""
+    packages = []
+    for line in fragment.splitlines():
+        if not line.startswith("%"):
+            break
+        m = re.match(r"%\s+(\\usepackage(\[[^]]*\])?\{[^}]*\})\s*$", line)
+        if m:
+            packages.append(m.group(1))
+    if not packages:
+        fail("the fragment lists no packages in its top comment")
+    if "\\documentclass" in fragment or "\\begin{document}" in fragment:
+        fail("the fragment is a whole document")
+    return ("\\documentclass{article}\n" + "\n".join(packages) + "\n\\begin{document}\n"
+            "\\section{A lecturer's own section}\n" + fragment + "\n\\end{document}\n")
+
+
+def check_compile(binary, mode, problems):
+    part = "solution" if mode == "fragment" else mode
+    args = [*problems, "--format", "tex", "--part", part if mode != "fragment" else "both"]
+    if mode == "fragment":
+        args.append("--fragment")
+    tex = solve(binary, args)
+    if mode == "fragment":
+        tex = fragment_wrapper(tex)
+    with tempfile.TemporaryDirectory() as folder:
+        pdf = typeset(tex, folder)
+        text = run(["pdftotext", pdf, "-"]).stdout
+    if len(problems) > 1:
+        for k in range(1, len(problems) + 1):
+            if f"Problem {k}:" not in text:
+                fail(f"the problem set has no heading 'Problem {k}:'")
+    if mode == "statement" and "Results" in text:
+        fail("the statement part shows the results")
+    if mode == "solution" and "Results" not in text:
+        fail("the solution part has no results")
+    print(f"ok: {mode} of {len(problems)} problem(s) typesets cleanly")
+
+
+SPECIALS = "#$%&~_^\\{}"
+COMMANDS = ["\\input{/etc/passwd}", "\\write18{touch pwned}", "\\def\\x{y}\\x"]
+
+
+def special_problem(problem):
+    with open(problem, encoding="utf-8") as f:
+        spec = json.load(f)
+    spec["title"] = "Title " + SPECIALS + " " + COMMANDS[0]
+    spec["statement"] = "Statement " + SPECIALS + " " + " ".join(COMMANDS) + " end."
+    # Rename the point's face, an edge vertex and the point, so names with specials reach
+    # sentences, subscripts and the figure.
+    rename = {spec["point"]["face"]: "f_1#%", spec["point"]["edges"][0]["from"]: "A&~", spec["point"]["name"]: "P^{}"}
+    for face in spec["faces"]:
+        face["name"] = rename.get(face["name"], face["name"])
+    for vertex in spec["vertices"]:
+        vertex["name"] = rename.get(vertex["name"], vertex["name"])
+        if "faces" in vertex:
+            vertex["faces"] = [rename.get(n, n) for n in vertex["faces"]]
+    spec["point"]["face"] = rename[spec["point"]["face"]]
+    spec["point"]["name"] = rename[spec["point"]["name"]]
+    for edge in spec["point"]["edges"]:
+        edge["from"] = rename.get(edge["from"], edge["from"])
+        edge["to"] = rename.get(edge["to"], edge["to"])
+    return spec
+
+
+def check_specials(binary, problem):
+    spec = special_problem(problem)
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "specials.json")
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(spec, f)
+        pdf = os.path.join(folder, "specials.pdf")
+        proc = run([binary, "solve", path, "-o", pdf], cwd=folder)
+        if proc.returncode != 0:
+            fail(f"typesetting the special characters failed: {proc.stderr.strip()}")
+        text = run(["pdftotext", "-layout", pdf, "-"]).stdout
+        if os.path.exists(os.path.join(folder, "pwned")):
+            fail("\\write18 ran a shell command")
+        # pdftotext writes T1's tilde and circumflex accents as their spacing forms.
+        normal = " ".join(text.replace("\u02dc", "~").replace("\u02c6", "^").split())
+        for expected in ["Title " + SPECIALS + " " + COMMANDS[0], "Statement " + SPECIALS + " " + " ".join(COMMANDS)]:
+            if expected not in normal:
+                fail(f"the PDF does not show {expected!r} literally; pdftotext gave:\n{text[:1500]}")
+        for name in ["f_1#%", "A&~"]:
+            if name not in normal:
+                fail(f"the PDF does not show the name {name!r}")
+        if "root:" in text:
+            fail("the PDF shows the contents of /etc/passwd")
+    print("ok: specials print literally and nothing ran")
+
+
+def shown_numbers(binary, problem):
+    derivation = json.loads(solve(binary, [problem, "--format", "json"]))
+    decimals = derivation["decimals"]
+    numbers = {f"{value:.{decimals}f}" for value in derivation["results"].values()}
+    numbers |= {s["shown"] for s in derivation["steps"] if re.fullmatch(r"gouraud\.I_[^.]*", s["id"])}
+    if len(numbers) < 3:
+        fail(f"expected results and vertex intensities, found {sorted(numbers)}")
+    return numbers
+
+
+def check_statement_numbers(binary, problem):
+    numbers = shown_numbers(binary, problem)
+    with open(problem, encoding="utf-8") as f:
+        spec = json.load(f)
+    spec.pop("statement", None)
+    with tempfile.TemporaryDirectory() as folder:
+        composed = os.path.join(folder, "composed.json")
+        with open(composed, "w", encoding="utf-8") as f:
+            json.dump(spec, f)
+        for source in [problem, composed]:
+            for fmt in ["md", "tex"]:
+                text = solve(binary, [source, "--part", "statement", "--format", fmt])
+                for number in numbers:
+                    if re.search(r"(?<![0-9.])" + re.escape(number) + r"(?![0-9])", text):
+                        fail(f"{number}, a number of the solution, appears in the {fmt} statement of {source}")
+        if "Calculate the intensity at" not in solve(binary, [composed, "--part", "statement"]):
+            fail("no statement was composed for a problem without one")
+    print(f"ok: none of {sorted(numbers)} appears in the statement")
+
+
+def check_svg(binary, problem):
+    stem = os.path.splitext(os.path.basename(problem))[0]
+    with tempfile.TemporaryDirectory() as folder:
+        out = os.path.join(folder, "notes", "sheet.md")
+        os.makedirs(os.path.dirname(out))
+        figures = os.path.join(folder, "figs")
+        proc = run([binary, "solve", problem, "--figures", figures, "-o", out])
+        if proc.returncode != 0:
+            fail(f"solve --figures exited {proc.returncode}: {proc.stderr.strip()}")
+        svg = os.path.join(figures, stem + ".svg")
+        lint = run(["xmllint", "--noout", svg])
+        if lint.returncode != 0:
+            fail(f"xmllint rejects {svg}: {lint.stderr.strip()}")
+        with open(out, encoding="utf-8") as f:
+            markdown = f.read()
+        link = f"](../figs/{stem}.svg)"
+        if link not in markdown:
+            fail(f"the Markdown does not link the figure as {link}")
+    print("ok: the SVG parses and the Markdown links it")
+
+
+def check_pdf_failure(binary, problem):
+    with tempfile.TemporaryDirectory() as folder:
+        tmp = os.path.join(folder, "tmp")
+        os.mkdir(tmp)
+        env = dict(os.environ, TMPDIR=tmp)
+        bad = os.path.join(folder, "bad.tex.mustache")
+        with open(bad, "w", encoding="utf-8") as f:
+            f.write("\\documentclass{article}\\begin{document}\\nosuchcommand \\end{document}\n")
+        pdf = os.path.join(folder, "out.pdf")
+        cases = [([binary, "solve", problem, "--template", bad, "-o", pdf], env,
+                  f"{pdf}: LaTeX error: ! Undefined control sequence."),
+                 ([binary, "solve", problem, "-o", pdf], dict(env, PATH=os.path.join(folder, "empty")),
+                  f"{pdf}: pdflatex is not installed (Debian: texlive-latex-base)")]
+        for cmd, case_env, expected in cases:
+            proc = run(cmd, env=case_env)
+            if proc.returncode != 2 or proc.stderr != expected + "\n":
+                fail(f"expected exit 2 and {expected!r}, got exit {proc.returncode} and {proc.stderr!r}")
+            left = os.listdir(folder)
+            if "out.pdf" in left or any(n.startswith(".out.pdf") for n in left):
+                fail(f"a failed run left {left}")
+            if os.listdir(tmp):
+                fail(f"a failed run left a temporary folder: {os.listdir(tmp)}")
+        proc = run([binary, "solve", problem, "-o", pdf], env=env)
+        if proc.returncode != 0 or not open(pdf, "rb").read(5) == b"%PDF-" or os.listdir(tmp):
+            fail(f"a good run should write a PDF and clean up: exit {proc.returncode} {proc.stderr!r}")
+    print("ok: failed runs exit 2 with the LaTeX error and leave nothing behind")
+
+
+def main():
+    if len(sys.argv) < 4:
+        sys.exit(__doc__)
+    check, binary, rest = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3:]
+    if check == "compile":
+        check_compile(binary, rest[0], rest[1:])
+    elif check == "specials":
+        check_specials(binary, rest[0])
+    elif check == "statement-numbers":
+        check_statement_numbers(binary, rest[0])
+    elif check == "svg":
+        check_svg(binary, rest[0])
+    elif check == "pdf-failure":
+        check_pdf_failure(binary, rest[0])
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main()
