@@ -1,0 +1,86 @@
+#include <catch2/catch.hpp>
+
+#include "document.h"
+#include "given.h"
+#include "render_latex.h"
+#include "render_markdown.h"
+#include "rich_text.h"
+#include "solver.h"
+
+using namespace shadestep;
+
+namespace {
+
+Problem square_problem(const std::string& title) {
+  auto doc = nlohmann::json::parse(R"({
+    "faces": [{"name": "1", "normal": [0, 0, 1]}, {"name": "2", "plane": [1, 0, 1, -2]}],
+    "vertices": [{"name": "A", "faces": ["1", "2"]}, {"name": "B", "faces": ["1"]}, {"name": "C", "faces": ["1"]}],
+    "lights": [{"direction": [0, 0, 1], "intensity": 10}], "ambient": 1, "viewer": [0, 1, 1],
+    "material": {"ka": 0.15, "kd": 0.5, "ks": 0.8, "n": 2},
+    "point": {"name": "P", "face": "1", "span_ratio": 0.5,
+              "edges": [{"name": "Q", "from": "A", "to": "B", "ratio": 0.4},
+                        {"name": "R", "from": "B", "to": "C", "ratio": 0.7}]}})");
+  doc["title"] = title;
+  return parse_problem(doc, "test.json");
+}
+
+}  // namespace
+
+TEST_CASE("A statement composed from the data says what is given and what to calculate", "[document]") {
+  const std::string s = rich_to_plain(compose_statement(square_problem("t")));
+  CHECK(s.rfind("Polygon 1 has the normal $N_{1} = \\hat{k}$. Polygon 2 lies in the plane $x + z - 2 = 0$", 0) == 0);
+  CHECK(s.find("Polygons 1 and 2 meet at vertex A.") != std::string::npos);
+  CHECK(s.find("$u = AQ/AB = 0.4$, $w = BR/BC = 0.7$, $t = QP/QR = 0.5$") != std::string::npos);
+  CHECK(s.find("Take the normal at a vertex as the sum of the normals of the polygons that meet there.") != std::string::npos);
+  CHECK(s.find("Interpolate any quantity X as $X_{Q} = (1 - u) X_{A} + u X_{B}$") != std::string::npos);
+  CHECK(s.find("Calculate the intensity at P by flat, Gouraud and Phong shading, to 2 decimal places.") != std::string::npos);
+}
+
+TEST_CASE("The composed statement follows the notes' weights when the problem asks for them", "[document]") {
+  Problem p = square_problem("t");
+  p.weights = Weights::Notes;
+  p.techniques = {Technique::Gouraud};
+  const std::string s = rich_to_plain(compose_statement(p));
+  CHECK(s.find("$X_{Q} = u X_{A} + (1 - u) X_{B}$") != std::string::npos);
+  CHECK(s.find("Calculate the intensity at P by Gouraud shading") != std::string::npos);
+}
+
+TEST_CASE("The statement part is the question alone, the solution part the answer alone", "[document]") {
+  const Problem p = square_problem("Square");
+  const Derivation d = solve(p);
+  const std::vector<DocumentProblem> one{{&p, &d, ""}};
+  const std::string sheet = render_markdown(one, {Part::Statement, {}, {}, {}});
+  CHECK(sheet.find("Calculate the intensity at P") != std::string::npos);
+  CHECK(sheet.find("## Given") == std::string::npos);
+  CHECK(sheet.find("Results") == std::string::npos);
+  const std::string key = render_markdown(one, {Part::Solution, {}, {}, {}});
+  CHECK(key.find("Calculate the intensity at P") == std::string::npos);
+  CHECK(key.find("## Given") != std::string::npos);
+  CHECK(key.find("## Results") != std::string::npos);
+}
+
+TEST_CASE("Several problems make one numbered set with a title block", "[document]") {
+  const Problem p1 = square_problem("First"), p2 = square_problem("Second & last");
+  const Derivation d1 = solve(p1), d2 = solve(p2);
+  const std::vector<DocumentProblem> set{{&p1, &d1, ""}, {&p2, &d2, ""}};
+  const DocumentOptions o{Part::Both, std::nullopt, std::string("CS 101"), std::string("Week 3")};
+  const std::string md = render_markdown(set, o);
+  CHECK(md.rfind("# Problems and solutions\n\nCS 101\n\nWeek 3\n\n## Problem 1: First\n", 0) == 0);
+  CHECK(md.find("## Problem 2: Second & last\n") != std::string::npos);
+  CHECK(md.find("### Given") != std::string::npos);
+  const std::string tex = render_latex(set, o, false);
+  CHECK(tex.find("\\section*{Problem 1: First}") != std::string::npos);
+  CHECK(tex.find("\\section*{Problem 2: Second \\& last}") != std::string::npos);
+  CHECK(tex.find("\\subsection*{Given}") != std::string::npos);
+  CHECK(tex.find("CS 101\\par") != std::string::npos);
+}
+
+TEST_CASE("A LaTeX fragment lists the packages it needs and is no document", "[document]") {
+  const Problem p = square_problem("Square");
+  const Derivation d = solve(p);
+  const std::string tex = render_latex({{&p, &d, ""}}, {}, true);
+  CHECK(tex.rfind("% shadestep", 0) == 0);
+  for (const auto& package : kLatexPackages) CHECK(tex.find("%   " + package + "\n") != std::string::npos);
+  CHECK(tex.find("\\documentclass") == std::string::npos);
+  CHECK(tex.find("\\begin{document}") == std::string::npos);
+}

@@ -1,0 +1,86 @@
+#include <catch2/catch.hpp>
+
+#include "expr.h"
+#include "latex.h"
+#include "render_latex.h"
+
+using namespace shadestep;
+
+namespace {
+
+// A step whose forms are the given strings, as the derivation would fill them.
+Step step(const std::string& symbol, std::vector<std::string> symbolic_terms,
+          std::vector<std::string> substituted_terms, const std::string& result) {
+  Step s;
+  s.symbol = symbol;
+  for (const auto& t : symbolic_terms) s.symbolic += t;
+  for (const auto& t : substituted_terms) s.substituted += t;
+  s.symbolic_terms = std::move(symbolic_terms);
+  s.substituted_terms = std::move(substituted_terms);
+  s.result = result;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Every LaTeX special in text prints as itself", "[latex]") {
+  CHECK(latex_escape_text("#$%&~_^\\{}") ==
+        "\\#\\$\\%\\&\\textasciitilde{}\\_\\textasciicircum{}\\textbackslash{}\\{\\}");
+  CHECK(latex_escape_text("\\input{/etc/passwd}") == "\\textbackslash{}input\\{/etc/passwd\\}");
+  CHECK(latex_escape_text("\\write18{rm -rf /}") == "\\textbackslash{}write18\\{rm -rf /\\}");
+}
+
+TEST_CASE("Control characters are dropped from LaTeX text, line breaks kept", "[latex]") {
+  CHECK(latex_escape_text(std::string("a\x01" "b\x1b" "c\nd")) == "abc\nd");
+}
+
+TEST_CASE("Symbols of the program's own sentences become text commands", "[latex]") {
+  CHECK(latex_escape_text("1 \u2212 u, N\u00b7L, \u00b12") == "1 \\textminus{} u, N\\textperiodcentered{}L, \\textpm{}2");
+  CHECK(latex_escape_text("caf\u00e9") == "caf\u00e9");  // Latin letters go to pdflatex as they are
+}
+
+TEST_CASE("Names in math are single letters, upright words, or escaped text", "[latex]") {
+  CHECK(latex_name("A") == "A");
+  CHECK(latex_name("F2") == "\\mathrm{F2}");
+  CHECK(latex_name("top") == "\\mathrm{top}");
+  CHECK(latex_name("a_b#") == "\\text{a\\_b\\#}");
+  CHECK(latex_name("\\x{") == "\\text{\\textbackslash{}x\\{}");
+}
+
+TEST_CASE("A short equation stays on one line", "[latex]") {
+  const Step s = step("\\hat{N}_{3} \\cdot \\hat{L}", {"\\hat{N}_{3} \\cdot \\hat{L}"},
+                      {"(-0.21\\hat{i} + 0.91\\hat{k}) \\cdot (1.00\\hat{k})"}, "0.91");
+  CHECK(latex_equation(s) == "\\[\n\\hat{N}_{3} \\cdot \\hat{L} = (-0.21\\hat{i} + 0.91\\hat{k}) \\cdot (1.00\\hat{k}) = 0.91\n\\]");
+}
+
+TEST_CASE("A long equation has one = per line and breaks a wide form before a sign", "[latex]") {
+  const std::string bracket = " \\left[0.6 \\times 0.67 + 0.4 \\times 0.13^{4} + 0.4 \\times 0.13^{4}\\right]";
+  const Step s = step("I_{P}", {"I_a k_a", " + \\frac{I_{l,1}}{d + K}", " + \\frac{I_{l,2}}{d + K}"},
+                      {"2 \\times 0.25", " + \\frac{8}{1 + 1} \\times" + bracket, " + \\frac{4}{1 + 1} \\times" + bracket},
+                      "3.13");
+  CHECK(latex_equation(s) == "\\begin{align*}\n"
+                             "I_{P} &= I_a k_a + \\frac{I_{l,1}}{d + K} + \\frac{I_{l,2}}{d + K} \\\\\n"
+                             "  &= 2 \\times 0.25 + \\frac{8}{1 + 1} \\times" + bracket + " \\\\\n"
+                             "  &\\quad {}+ \\frac{4}{1 + 1} \\times" + bracket + " \\\\\n"
+                             "  &= 3.13\n"
+                             "\\end{align*}");
+}
+
+TEST_CASE("Math width counts a fraction as the wider of its parts and commands as nothing", "[latex]") {
+  CHECK(latex_math_width("\\frac{123}{4}") == Approx(latex_math_width("123") + 4));
+  CHECK(latex_math_width("\\hat{i}") == Approx(latex_math_width("i")));
+  CHECK(latex_math_width("x^{2}") == Approx(latex_math_width("x") + 0.7 * latex_math_width("2")));
+  CHECK(latex_math_width("a + b") > latex_math_width("ab"));
+}
+
+TEST_CASE("Sums render as their top-level terms, each after the first with its sign", "[latex][expr]") {
+  const RefTextLookup lookup = [](const std::string& id) {
+    return RefText{id, false, id == "b" ? "-2" : "3", false, id == "b", {}};
+  };
+  const ExprPtr e = add({ref("a"), mul({ref("b"), ref("c")}), ref("b")});
+  CHECK(render_terms(e, lookup, false) == std::vector<std::string>{"a", " + b c", " + b"});
+  CHECK(render_terms(e, lookup, true) == std::vector<std::string>{"3", " + (-2) \\times 3", " + (-2)"});
+  CHECK(render_substituted(e, lookup) == "3 + (-2) \\times 3 + (-2)");
+  CHECK(render_terms(sub(ref("a"), ref("c")), lookup, false) == std::vector<std::string>{"a", " - c"});
+  CHECK(render_terms(mul({ref("a"), ref("c")}), lookup, false) == std::vector<std::string>{"a c"});
+}
