@@ -79,6 +79,13 @@ nlohmann::json document_set_data(const std::vector<DocumentProblem>& problems, c
     if (!problems[i].figure.empty()) data["figure"] = problems[i].figure;
     doc["problems"].push_back(std::move(data));
   }
+  // A single problem's keys are at the top as well, so a template written for one problem
+  // ({{title}}, {{#sections}} …) needs no problems[] section.
+  if (!set && !problems.empty()) {
+    for (const auto& [key, value] : doc["problems"][0].items()) {
+      if (!doc.contains(key)) doc[key] = value;
+    }
+  }
   return doc;
 }
 

@@ -49,7 +49,8 @@ nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFo
 
 // The template data of a whole document: title, course, date, set (several problems),
 // statement_part, solution_part, and problems[], each document_data with number,
-// heading ("Problem 2: title" in a set, empty alone) and figure.
+// heading ("Problem 2: title", in a set only) and figure. A single problem's keys are also
+// copied to the top, for templates written for one problem.
 nlohmann::json document_set_data(const std::vector<DocumentProblem>& problems, const DocumentOptions& o,
                                  const TextFormat& f);
 

@@ -58,3 +58,6 @@ add_test(NAME latex.specials
   COMMAND ${LATEX_CHECK} specials $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json)
 add_test(NAME pdf.failure
   COMMAND ${LATEX_CHECK} pdf-failure $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json)
+add_test(NAME latex.template
+  COMMAND ${LATEX_CHECK} template $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}/examples/course-frame.tex.mustache
+          ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json)

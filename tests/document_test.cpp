@@ -84,3 +84,13 @@ TEST_CASE("A LaTeX fragment lists the packages it needs and is no document", "[d
   CHECK(tex.find("\\documentclass") == std::string::npos);
   CHECK(tex.find("\\begin{document}") == std::string::npos);
 }
+
+TEST_CASE("A template written for one problem finds its keys at the top", "[document]") {
+  const Problem p = square_problem("Square");
+  const Derivation d = solve(p);
+  const nlohmann::json data = document_set_data({{&p, &d, ""}}, {}, latex_format());
+  CHECK(data["title"] == "Square");
+  CHECK(data["sections"].size() == 3);
+  CHECK(data["results"] == data["problems"][0]["results"]);
+  CHECK(data.contains("heading") == false);
+}

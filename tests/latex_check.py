@@ -14,6 +14,8 @@ pdflatex, pdftotext and xmllint). Usage: latex_check.py CHECK SHADESTEP [ARGS...
       statement and with one composed from the data).
   svg SHADESTEP PROBLEM        --figures writes an SVG that xmllint accepts, and the Markdown
       links it by a path relative to the Markdown file.
+  template SHADESTEP FRAME PROBLEM   a lecturer's own frame (--template) with its preamble
+      and header typesets cleanly around the problem, and the header shows.
   pdf-failure SHADESTEP PROBLEM   a LaTeX error, or no pdflatex, exits 2 with one line naming
       the output and the first LaTeX error, and leaves no PDF and no temporary folder.
 """
@@ -235,6 +237,16 @@ def check_pdf_failure(binary, problem):
     print("ok: failed runs exit 2 with the LaTeX error and leave nothing behind")
 
 
+def check_template(binary, frame, problem):
+    tex = solve(binary, [problem, "--format", "tex", "--template", frame, "--date", "Week 7"])
+    with tempfile.TemporaryDirectory() as folder:
+        text = " ".join(run(["pdftotext", typeset(tex, folder), "-"]).stdout.split())
+    for expected in ["CS 4xx Computer Graphics", "Tutorial 7: shading", "Week 7", "Flat shading", "Results"]:
+        if expected not in text:
+            fail(f"the PDF made with {frame} does not show {expected!r}")
+    print("ok: a lecturer's own frame typesets around the problems")
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
@@ -249,6 +261,8 @@ def main():
         check_svg(binary, rest[0])
     elif check == "pdf-failure":
         check_pdf_failure(binary, rest[0])
+    elif check == "template":
+        check_template(binary, rest[0], rest[1])
     else:
         sys.exit(__doc__)
 
