@@ -96,6 +96,9 @@ int run_solve(SolveArgs a, std::ostream& out) {
   if (pdf && a.format != "tex") throw InputError(a.output, "", "a PDF is typeset from LaTeX: use --format tex");
   if (pdf && a.fragment) throw InputError(a.output, "", "a fragment is not a whole document and cannot be typeset alone");
   if (a.fragment && a.format != "tex") throw InputError(a.files[0], "", "--fragment is for --format tex");
+  if (a.format == "json" && a.part != "both") {
+    throw InputError(a.files[0], "", "--part is for Markdown and LaTeX; the JSON derivation is always whole");
+  }
 
   SolveOptions options;
   options.decimals = a.decimals;

@@ -1,0 +1,61 @@
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+#include "cli.h"
+
+using namespace shadestep;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+
+Run solve(std::vector<std::string> args) {
+  args.insert(args.begin(), "solve");
+  std::ostringstream out, err;
+  const int status = run_cli(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+const std::string kRogers = SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json";
+const std::string kTwoLights = SHADESTEP_SOURCE_DIR "/problems/two-lights.json";
+
+}  // namespace
+
+TEST_CASE("solve --format tex writes a whole LaTeX document", "[cli]") {
+  const Run r = solve({kRogers, "--format", "tex"});
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind("% Written by shadestep.\n\\documentclass", 0) == 0);
+  CHECK(r.out.find("\\begin{tikzpicture}") != std::string::npos);
+  CHECK(r.out.find("\\end{document}") != std::string::npos);
+}
+
+TEST_CASE("solve with several files numbers the problems in one document", "[cli]") {
+  const Run r = solve({kRogers, kTwoLights, "--part", "statement"});
+  CHECK(r.status == 0);
+  CHECK(r.out.find("## Problem 1: Rogers' four-plane surface") != std::string::npos);
+  CHECK(r.out.find("## Problem 2: Key and fill lights on a bevelled panel") != std::string::npos);
+  CHECK(r.out.find("Results") == std::string::npos);
+}
+
+TEST_CASE("solve rejects options that do not fit the format, in one line with exit 2", "[cli]") {
+  CHECK(solve({kRogers, "--fragment", "--format", "md"}).err == kRogers + ": --fragment is for --format tex\n");
+  CHECK(solve({kRogers, "--format", "json", "--part", "statement"}).err ==
+        kRogers + ": --part is for Markdown and LaTeX; the JSON derivation is always whole\n");
+  const Run pdf = solve({kRogers, "--format", "md", "-o", "sheet.pdf"});
+  CHECK(pdf.status == 2);
+  CHECK(pdf.err == "sheet.pdf: a PDF is typeset from LaTeX: use --format tex\n");
+  CHECK(solve({kRogers, "--fragment", "-o", "sheet.pdf"}).err ==
+        "sheet.pdf: a fragment is not a whole document and cannot be typeset alone\n");
+}
+
+TEST_CASE("solve names the bad file of a set and writes nothing", "[cli]") {
+  const std::string missing = SHADESTEP_SOURCE_DIR "/problems/no-such-problem.json";
+  const Run r = solve({kRogers, missing, "--format", "tex"});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err == missing + ": cannot open the file\n");
+}
