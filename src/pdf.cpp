@@ -33,7 +33,10 @@ std::string read_all(const fs::path& path) {
 class TempFolder {
  public:
   explicit TempFolder(const std::string& output) {
-    std::string pattern = (fs::temp_directory_path() / "shadestep-XXXXXX").string();
+    std::error_code ec;
+    const fs::path base = fs::temp_directory_path(ec);  // $TMPDIR, else /tmp
+    if (ec) throw InputError(output, "", "no folder for temporary files: " + ec.message());
+    std::string pattern = (base / "shadestep-XXXXXX").string();
     if (!mkdtemp(pattern.data())) {
       throw InputError(output, "", std::string("cannot create a temporary folder: ") + std::strerror(errno));
     }

@@ -221,7 +221,9 @@ def check_pdf_failure(binary, problem):
         cases = [([binary, "solve", problem, "--template", bad, "-o", pdf], env,
                   f"{pdf}: LaTeX error: ! Undefined control sequence."),
                  ([binary, "solve", problem, "-o", pdf], dict(env, PATH=os.path.join(folder, "empty")),
-                  f"{pdf}: pdflatex is not installed (Debian: texlive-latex-base)")]
+                  f"{pdf}: pdflatex is not installed (Debian: texlive-latex-base)"),
+                 ([binary, "solve", problem, "-o", pdf], dict(env, TMPDIR=os.path.join(folder, "gone")),
+                  f"{pdf}: no folder for temporary files: No such file or directory")]
         for cmd, case_env, expected in cases:
             proc = run(cmd, env=case_env)
             if proc.returncode != 2 or proc.stderr != expected + "\n":
