@@ -12,9 +12,10 @@ const std::vector<std::string> kLatexPackages{"\\usepackage[T1]{fontenc}", "\\us
 
 namespace {
 
-// The width an equation line may take: the text width of article at 11 pt (345 pt on
-// letter paper, the narrower of letter and A4), less a margin for the estimate's error.
-constexpr double kLineWidth = 320;
+// The width an equation line may take, in the estimate's points. The estimate runs about
+// 10% wide: at 400 the problems in problems/ overflow article's 345 pt text width by up to
+// 20 pt, at 370 none does; 340 keeps real lines within about 315 pt.
+constexpr double kLineWidth = 340;
 constexpr double kEquals = 15;  // " = " in points
 
 // The brace group starting at s[i] ('{'), without its braces; i moves past it.
