@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli_check.h"
 #include "error.h"
 #include "output_file.h"
 #include "render_json.h"
@@ -65,6 +66,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   app.require_subcommand(1);
   SolveArgs solve_args;
   add_solve(app, solve_args);
+  CheckArgs check_args;
+  add_check(app, check_args);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   try {
@@ -85,6 +88,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   try {
     if (app.got_subcommand("solve")) return run_solve(solve_args, out);
+    if (app.got_subcommand("check")) return run_check(check_args, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kExitBadInput;

@@ -96,6 +96,11 @@ const Step& Derivation::add_step(std::string id, std::string technique, std::str
   return steps_.back();
 }
 
+IntervalValue Derivation::evaluate_interval(const Step& step,
+                                           const std::function<IntervalValue(const std::string&)>& lookup) const {
+  return evaluate<Interval>(*step.formula, lookup);
+}
+
 void Derivation::remark(std::string sentence) { steps_.back().remarks.push_back(std::move(sentence)); }
 
 const Step* Derivation::find_step(const std::string& id) const {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "expr.h"
+#include "mistakes.h"
 
 namespace shadestep {
 
@@ -35,6 +36,9 @@ struct Step {
   std::string symbolic;     // the formula in symbols
   std::string substituted;  // with the numbers put in
   std::string result;       // the value, rounded for display
+
+  // Built with the derivation's mistake on purpose (see Derivation::mistake).
+  bool mistaken = false;
 };
 
 // What a person writes down for an equation: symbol = symbolic = substituted = result,
@@ -61,6 +65,19 @@ class Derivation {
   // Adds a sentence to the step just added.
   void remark(std::string sentence);
 
+  // The mistake this derivation makes on purpose (None for the key): the techniques build
+  // the affected formulas the way a student who makes it would, and mark those steps.
+  Mistake mistake() const { return mistake_; }
+  void set_mistake(Mistake m) { mistake_ = m; }
+  bool makes(Mistake m) const { return mistake_ == m; }
+  // Marks the step just added as the one built with the mistake.
+  void mark_mistaken() { steps_.back().mistaken = true; }
+
+  // The step's formula evaluated over intervals, each quantity it refers to bound by
+  // lookup: how far errors in what a step reads can move its value.
+  IntervalValue evaluate_interval(const Step& step,
+                                  const std::function<IntervalValue(const std::string&)>& lookup) const;
+
   const std::vector<Step>& steps() const { return steps_; }
   const Step* find_step(const std::string& id) const;
   const Quantity& quantity(const std::string& id) const;
@@ -78,6 +95,7 @@ class Derivation {
 
   // Values that replace computed ones in later steps (a student's answers).
   void bind(std::map<std::string, Value> bound) { bound_ = std::move(bound); }
+  bool is_bound(const std::string& id) const { return bound_.count(id) > 0; }
 
   // The title of the problem and the final results, set by the solver.
   std::string title;
@@ -89,6 +107,7 @@ class Derivation {
   std::vector<Step> steps_;
   std::map<std::string, Quantity> quantities_;
   std::map<std::string, Value> bound_;
+  Mistake mistake_ = Mistake::None;
 };
 
 // A vector in the notes' form "a\hat{i} + b\hat{j} + c\hat{k}", from component strings.

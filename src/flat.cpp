@@ -16,7 +16,9 @@ double shade_flat(Derivation& d, const Problem& p) {
   d.add_step(Nhat, "flat",
              fmt::format("{} lies in polygon {}, so flat shading uses the unit normal of polygon {} "
                          "for every point of it.", P, face.name, face.name),
-             named_symbol("\\hat{N}", face.name), div(ref(N), length(ref(N))));
+             named_symbol("\\hat{N}", face.name),
+             d.makes(Mistake::UnnormalizedNormal) ? ref(N) : div(ref(N), length(ref(N))));
+  if (d.makes(Mistake::UnnormalizedNormal)) d.mark_mistaken();
   const LitPoint at{"flat", P, Nhat, named_symbol("\\hat{N}", face.name), "on polygon " + face.name};
   const std::string I = illuminate(d, p, at,
       fmt::format("The illumination model gives the intensity of polygon {}; flat shading paints "

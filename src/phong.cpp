@@ -50,9 +50,19 @@ double shade_phong(Derivation& d, const Problem& p) {
   d.add_step(Nhat, "phong",
              "An average of unit vectors is shorter than a unit vector, so the interpolated normal is "
              "normalised again before the illumination model uses it.",
-             named_symbol("\\hat{N}", P), div(ref(N), length(ref(N))));
-  const std::string I = illuminate(d, p, {"phong", P, Nhat, named_symbol("\\hat{N}", P), "at " + P},
-                                   fmt::format("The illumination model, applied at {} itself, gives its intensity.", P));
+             named_symbol("\\hat{N}", P),
+             d.makes(Mistake::NoRenormalize) ? ref(N) : div(ref(N), length(ref(N))));
+  if (d.makes(Mistake::NoRenormalize)) d.mark_mistaken();
+
+  const std::string title = fmt::format("The illumination model, applied at {} itself, gives its intensity.", P);
+  const std::string gouraud_I = "gouraud.I_" + P;
+  if (d.makes(Mistake::InterpolatedIntensity) && d.has(gouraud_I)) {
+    // The interpolated-intensity mistake: the intensities interpolated, as Gouraud does.
+    d.add_step("phong.I_" + P, "phong", title, named_symbol("I", P), ref(gouraud_I));
+    d.mark_mistaken();
+    return d.carried("phong.I_" + P).s;
+  }
+  const std::string I = illuminate(d, p, {"phong", P, Nhat, named_symbol("\\hat{N}", P), "at " + P}, title);
   return d.carried(I).s;
 }
 

@@ -22,6 +22,8 @@ inline std::string subscript(const std::string& base, const std::string& sub) {
 
 inline std::string L(const Problem& p, size_t k) { return "given.L" + light_suffix(p, k); }
 inline std::string Lhat(const Problem& p, size_t k) { return "given.Lhat" + light_suffix(p, k); }
+// Blinn's halfway vector, built only when the solver makes the halfway-vector mistake.
+inline std::string Hhat(const Problem& p, size_t k) { return "given.Hhat" + light_suffix(p, k); }
 inline std::string Il(const Problem& p, size_t k) { return "given.Il" + light_suffix(p, k); }
 inline const std::string V = "given.V", Vhat = "given.Vhat";
 inline const std::string Ia = "given.Ia", ka = "given.ka", kd = "given.kd", ks = "given.ks", n = "given.n";

@@ -82,8 +82,20 @@ void derive_given(Derivation& d, const Problem& p) {
                    : "The unit vector towards the light: its direction divided by its length.",
                q::Lhat_symbol(p, k), div(ref(L), length(ref(L))));
   }
+  const bool unnormalized_view = d.makes(Mistake::UnnormalizedView);
   d.add_step(q::Vhat, "given", "The unit vector towards the eye, likewise.", "\\hat{V}",
-             div(ref(q::V), length(ref(q::V))));
+             unnormalized_view ? ref(q::V) : div(ref(q::V), length(ref(q::V))));
+  if (unnormalized_view) d.mark_mistaken();
+
+  if (d.makes(Mistake::HalfwayVector)) {
+    // Blinn's halfway vector, which a student who mixes up the models uses in place of R.
+    for (size_t k = 0; k < p.lights.size(); ++k) {
+      const ExprPtr sum = add({ref(q::Lhat(p, k)), ref(q::Vhat)});
+      d.add_step(q::Hhat(p, k), "given", "The unit vector halfway between the light and the eye.",
+                 q::subscript("\\hat{H}", q::light_index(p, k)), div(sum, length(sum)));
+      d.mark_mistaken();
+    }
+  }
 }
 
 }  // namespace
@@ -91,6 +103,7 @@ void derive_given(Derivation& d, const Problem& p) {
 Derivation solve(const Problem& problem, const SolveOptions& options) {
   const Problem p = apply_options(problem, options);
   Derivation d(p.decimals, p.carry);
+  d.set_mistake(options.mistake);
   d.title = p.title;
   d.bind(options.bound);
   derive_given(d, p);

@@ -17,6 +17,8 @@ struct SolveOptions {
   std::optional<Weights> weights;
   // Values that replace the solver's own from the step with that id on (a student's).
   std::map<std::string, Value> bound;
+  // A mistake to make on purpose, for the checker to compare a wrong answer with.
+  Mistake mistake = Mistake::None;
 };
 
 // The problem with the options applied: the conventions a derivation is built under.

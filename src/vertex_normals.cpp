@@ -59,8 +59,10 @@ std::string vertex_normal(Derivation& d, const Problem& p, const std::string& te
   if (length(d.carried(N).v) < 1e-9) {
     throw InputError(p.file, v.pointer, fmt::format("the normals at vertex {} add up to zero length", v.name));
   }
+  const bool unnormalized = d.makes(Mistake::UnnormalizedNormal);
   d.add_step(Nhat, technique, fmt::format("Divided by its length, it gives the unit normal at {}.", v.name),
-             named_symbol("\\hat{N}", v.name), div(ref(N), length(ref(N))));
+             named_symbol("\\hat{N}", v.name), unnormalized ? ref(N) : div(ref(N), length(ref(N))));
+  if (unnormalized) d.mark_mistaken();
   return Nhat;
 }
 

@@ -1,0 +1,30 @@
+// The `check` subcommand: marks students' answers against a problem's derivation.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace shadestep {
+
+struct CheckArgs {
+  std::string problem;
+  std::vector<std::string> submissions;  // answer files, or folders of *.json
+  std::string format = "md";
+  std::string output;
+  std::string tolerance;
+  std::string gradebook;
+};
+
+// Adds `check PROBLEM ANSWERS… [--format md|json] [-o OUT] [--tolerance SPEC] [--gradebook CSV]`.
+void add_check(CLI::App& app, CheckArgs& args);
+
+// Runs it: 0 when every required step of every submission is correct or follow-through,
+// 1 otherwise. Bad input throws InputError (exit 2).
+int run_check(const CheckArgs& args, std::ostream& out);
+
+}  // namespace shadestep

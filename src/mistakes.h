@@ -1,0 +1,35 @@
+// The mistakes students make on shading problems, which the solver can make on purpose,
+// one at a time, so that the checker can recognise a wrong answer and name its cause.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadestep {
+
+enum class Mistake {
+  None,
+  UnnormalizedNormal,     // a face or vertex normal used without dividing by its length
+  UnnormalizedView,       // V used without dividing by its length
+  SwappedWeights,         // u and 1 − u interchanged in an interpolation
+  MissingAmbient,         // I_a k_a left out
+  ReflectionSign,         // R = L − 2(N·L)N
+  MissingExponent,        // R·V in place of (R·V)^n
+  UnclampedSpecular,      // a negative R·V raised to the power n instead of dropping the term
+  HalfwayVector,          // Blinn's N·H, H = (L+V)/|L+V|, in place of R·V
+  InterpolatedIntensity,  // Phong answered with the Gouraud value
+  NoRenormalize,          // the interpolated Phong normal used without renormalising it
+};
+
+// Every mistake but None, in the order the checker tries them.
+const std::vector<Mistake>& all_mistakes();
+
+// The stable code printed in reports: "unnormalized-view".
+std::string mistake_code(Mistake m);
+std::optional<Mistake> mistake_from_code(const std::string& code);
+
+// One sentence, without numbers, saying what the mistake is.
+std::string mistake_summary(Mistake m);
+
+}  // namespace shadestep
