@@ -4,6 +4,11 @@
 Written from the problem specification only.  Usage:
     python3 shading_reference.py PROBLEM.json [--weights linear|notes]
                                  [--carry exact|displayed] [--decimals N]
+                                 [--mistake CODE]
+--mistake makes one of the students' mistakes of issue 4 everywhere it applies
+(unnormalized-normal, unnormalized-view, swapped-weights, missing-ambient,
+reflection-sign, missing-exponent, unclamped-specular, halfway-vector,
+interpolated-intensity, no-renormalize).
 Prints {"steps": {id: value}, "results": {technique: I}} as JSON.
 """
 import argparse
@@ -25,8 +30,11 @@ def cross(a, b):
 
 
 class Solver:
-    def __init__(self, spec, weights, carry, decimals):
+    def __init__(self, spec, weights, carry, decimals, mistake=None):
         self.spec, self.weights, self.decimals = spec, weights, decimals
+        self.mistake = mistake
+        if mistake == "swapped-weights":  # u and 1-u interchanged: the other convention
+            self.weights = "notes" if weights == "linear" else "linear"
         self.displayed = carry == "displayed"
         self.steps = {}
         self.multi = len(spec["lights"]) > 1
@@ -90,12 +98,23 @@ class Solver:
         for k, light in enumerate(s["lights"]):
             L = self.Lhat[k]
             ndl = self.step(self.lid(f"{tech}.NdotL_{x}", k), dot(nhat, L))
-            r = self.step(self.lid(f"{tech}.R_{x}", k), add(scale(2 * ndl, nhat), scale(-1, L)))
-            rdv = self.step(self.lid(f"{tech}.RdotV_{x}", k), dot(r, self.Vhat))
+            r = add(scale(2 * ndl, nhat), scale(-1, L))
+            if self.mistake == "reflection-sign":      # R = L - 2(N.L)N
+                r = scale(-1, r)
+            r = self.step(self.lid(f"{tech}.R_{x}", k), r)
+            if self.mistake == "halfway-vector":       # Blinn: N.H, H = (L+V)/|L+V|
+                h = self.rnd(unit(add(L, self.Vhat)))  # H is written down, so carried like a step
+                rdv = self.step(self.lid(f"{tech}.RdotV_{x}", k), dot(nhat, h))
+            else:
+                rdv = self.step(self.lid(f"{tech}.RdotV_{x}", k), dot(r, self.Vhat))
             if ndl <= 0:
                 continue                  # light behind: no diffuse, no specular
-            spec_term = m["ks"] * rdv ** m["n"] if rdv >= 0 else 0.0
+            power = rdv if self.mistake == "missing-exponent" else rdv ** m["n"]
+            keep = rdv >= 0 or self.mistake == "unclamped-specular"
+            spec_term = m["ks"] * power if keep else 0.0
             total += light["intensity"] / divisor * (m["kd"] * ndl + spec_term)
+        if self.mistake == "missing-ambient":
+            total -= float(s["ambient"]) * m["ka"]
         return self.step(f"{tech}.I_{x}", total)
 
     # --- techniques ---------------------------------------------------------
@@ -106,7 +125,8 @@ class Solver:
         u1, u2, t = e1["ratio"], e2["ratio"], pt["span_ratio"]
         self.Lhat = [self.step(self.lid("given.Lhat", k), unit(l["direction"]))
                      for k, l in enumerate(s["lights"])]
-        self.Vhat = self.step("given.Vhat", unit(s["viewer"]))
+        viewer = [float(x) for x in s["viewer"]]
+        self.Vhat = self.step("given.Vhat", viewer if self.mistake == "unnormalized-view" else unit(viewer))
         techniques = s.get("techniques", ["flat", "gouraud", "phong"])
         names = []
         for v in (e1["from"], e1["to"], e2["from"], e2["to"]):
@@ -115,7 +135,8 @@ class Solver:
         results = {}
 
         if "flat" in techniques:
-            n = self.step(f"flat.N_{P}", unit(self.face_normal(pt["face"])))
+            n = self.face_normal(pt["face"])
+            n = self.step(f"flat.N_{P}", n if self.mistake == "unnormalized-normal" else unit(n))
             results["flat"] = self.illuminate("flat", P, n)
 
         if "gouraud" in techniques or "phong" in techniques:
@@ -123,7 +144,7 @@ class Solver:
             for x in names:
                 nx, computed = self.vertex_normal_sum(x)
                 nx = self.step(f"gouraud.N_{x}", nx, computed)
-                nhat[x] = self.rnd(unit(nx))
+                nhat[x] = self.rnd(nx if self.mistake == "unnormalized-normal" else unit(nx))
                 if "gouraud" in techniques:
                     self.step(f"gouraud.Nhat_{x}", nhat[x])
 
@@ -139,8 +160,11 @@ class Solver:
             nq = self.step(f"phong.N_{Q}", self.interp(nhat[e1["from"]], nhat[e1["to"]], u1))
             nr = self.step(f"phong.N_{R}", self.interp(nhat[e2["from"]], nhat[e2["to"]], u2))
             np_ = self.step(f"phong.N_{P}", self.interp(nq, nr, t))
-            n = self.step(f"phong.Nhat_{P}", unit(np_))
-            results["phong"] = self.illuminate("phong", P, n)
+            n = self.step(f"phong.Nhat_{P}", np_ if self.mistake == "no-renormalize" else unit(np_))
+            if self.mistake == "interpolated-intensity" and "gouraud" in techniques:
+                results["phong"] = self.step(f"phong.I_{P}", results["gouraud"])  # the Gouraud value
+            else:
+                results["phong"] = self.illuminate("phong", P, n)
 
         if "gouraud" not in techniques:   # N_X was only a helper for Phong
             for x in names:
@@ -154,6 +178,7 @@ def main(argv=None):
     ap.add_argument("--weights", choices=["linear", "notes"])
     ap.add_argument("--carry", choices=["exact", "displayed"])
     ap.add_argument("--decimals", type=int)
+    ap.add_argument("--mistake")
     a = ap.parse_args(argv)
     with open(a.problem) as fh:
         spec = json.load(fh)
@@ -161,7 +186,8 @@ def main(argv=None):
     solver = Solver(spec,
                     a.weights or conv.get("weights", "linear"),
                     a.carry or prec.get("carry", "exact"),
-                    a.decimals if a.decimals is not None else prec.get("decimals", 2))
+                    a.decimals if a.decimals is not None else prec.get("decimals", 2),
+                    a.mistake)
     json.dump(solver.solve(), sys.stdout, indent=2)
     print()
 

@@ -1,0 +1,96 @@
+// Every named mistake, on every problem in problems/: the solver's mistaken derivation is
+// compared step by step with the independent Python reference made to make the same
+// mistake (tests/reference/shading_reference.py --mistake), and a student whose final
+// intensities are the reference's mistaken ones is told that mistake by name.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "checker.h"
+#include "solver.h"
+
+using namespace shadestep;
+
+namespace {
+
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  REQUIRE(pclose(pipe) == 0);
+  return out;
+}
+
+nlohmann::json reference(const std::string& problem, Mistake m) {
+  return nlohmann::json::parse(run("python3 " SHADESTEP_SOURCE_DIR "/tests/reference/shading_reference.py " + problem +
+                                   " --mistake " + mistake_code(m)));
+}
+
+std::vector<std::string> problems() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(SHADESTEP_SOURCE_DIR "/problems")) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Every mistake changes a final intensity on at least two problems, and the checker names it", "[mistakes]") {
+  std::map<Mistake, int> named_on;
+  for (const auto& file : problems()) {
+    const Problem problem = load_problem(file);
+    const Marker marker(problem);  // the problem's own tolerance, rounding:K
+    const Ranges key_ranges = accepted_ranges(marker.key(), marker.rules().tolerance);
+    for (Mistake m : all_mistakes()) {
+      INFO(file << " with " << mistake_code(m));
+      const nlohmann::json ref = reference(file, m);
+      SolveOptions options;
+      options.mistake = m;
+      const Derivation wrong = solve(problem, options);
+      // The mistaken derivation agrees with the reference at every step the reference has.
+      for (const auto& [id, value] : ref["steps"].items()) {
+        INFO(id);
+        const Step* s = wrong.find_step(id);
+        REQUIRE(s);  // values compared as carried, rounded under carry: displayed as the reference does
+        if (value.is_array()) {
+          for (int i = 0; i < 3; ++i) CHECK(wrong.carried(id).v[i] == Approx(value[i].get<double>()).margin(1e-9));
+        } else {
+          CHECK(wrong.carried(id).s == Approx(value.get<double>()).margin(1e-9));
+        }
+      }
+      // A student who hands in the mistaken final intensities is told the mistake.
+      Submission sub;
+      for (const auto& [technique, I] : ref["results"].items()) {
+        const std::string id = technique + ".I_" + problem.point.name;
+        if (!within(Value::scalar(I.get<double>()), key_ranges.at(id))) {  // a difference rounding cannot explain
+          sub.answers.emplace_back(id, Value::scalar(I.get<double>()));
+        }
+      }
+      if (sub.answers.empty()) continue;  // this mistake makes no difference here
+      ++named_on[m];
+      for (const auto& v : marker.mark(sub).verdicts) {
+        if (v.status == Status::Missing) continue;
+        INFO(v.id << ": " << v.message);
+        CHECK(v.status == Status::Incorrect);
+        REQUIRE(v.mistake);
+        if (*v.mistake != m) {
+          // Two mistakes can give the same number (on cube-corner, R·V = 1/9 with |V| = 3
+          // makes (3 R·V)² equal R·V); then the other one must give it too.
+          SolveOptions other;
+          other.mistake = *v.mistake;
+          CHECK(solve(problem, other).find_step(v.id)->value.s == Approx(v.given->s).margin(1e-4));
+        }
+      }
+    }
+  }
+  for (Mistake m : all_mistakes()) {
+    INFO(mistake_code(m));
+    CHECK(named_on[m] >= 2);
+  }
+}
