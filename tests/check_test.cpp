@@ -1,0 +1,141 @@
+// Verdicts: correct, follow-through along a chain, mistakes on the student's own numbers,
+// missing and unknown steps, the score, and the "checking" object of a problem.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "checker.h"
+#include "error.h"
+#include "json_reader.h"
+#include "rich_text.h"
+
+using namespace shadestep;
+
+namespace {
+
+// Rogers' example (notes weights: I_Q = u I_A + (1 − u) I_B, u = 0.4, w = 0.7, t = 0.5),
+// with a "checking" object when given.
+Problem rogers(const nlohmann::json& checking = nullptr) {
+  std::ifstream in(SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json");
+  nlohmann::json doc = nlohmann::json::parse(in);
+  if (!checking.is_null()) doc["checking"] = checking;
+  return parse_problem(doc, "rogers.json");
+}
+
+Report mark(const Marker& m, const std::string& answers) {
+  return m.mark(parse_submission(nlohmann::json::parse(answers), "answers.json", m.key(), "P"));
+}
+
+const Verdict& verdict(const Report& r, const std::string& id) {
+  for (const auto& v : r.verdicts) {
+    if (v.id == id) return v;
+  }
+  FAIL("no verdict for " << id);
+  throw;
+}
+
+std::string rules_error(const nlohmann::json& checking) {
+  try {
+    Marker m(rogers(checking));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("Follow-through credits each step of a chain worked correctly from a wrong start", "[check]") {
+  const Marker m(rogers());
+  // Key: I_A = 4.2040, I_B = 4.5509, I_R = 4.5290. The student's I_A = 4.30 is wrong; by hand
+  // I_Q = 0.4 × 4.30 + 0.6 × 4.5509 = 4.4505 → 4.45, and I_P = 0.5 × 4.45 + 0.5 × 4.5290 = 4.4895 → 4.49.
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.45, "gouraud": 4.49}})");
+  CHECK(verdict(r, "gouraud.I_A").status == Status::Incorrect);
+  CHECK(rich_to_plain(verdict(r, "gouraud.I_A").message) == "Expected $I_{A} = 4.20$.");
+  const Verdict& q = verdict(r, "gouraud.I_Q");
+  CHECK(q.status == Status::FollowThrough);
+  CHECK(q.used == std::vector<std::string>{"gouraud.I_A"});
+  CHECK(rich_to_plain(q.message) ==
+        "Not the key's 4.41, but it follows correctly from your $I_{A} = 4.30$, which gives $I_{Q} = 4.45$.");
+  const Verdict& p = verdict(r, "gouraud.I_P");
+  CHECK(p.status == Status::FollowThrough);
+  CHECK(p.used == std::vector<std::string>{"gouraud.I_Q"});
+  CHECK(r.score == 1);  // the required gouraud.I_P, by follow-through; flat and phong missing
+  CHECK(r.max == 3);
+  CHECK_FALSE(r.passed());
+}
+
+TEST_CASE("A value that follows from nothing the student wrote is incorrect", "[check]") {
+  const Marker m(rogers());
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.60}})");
+  CHECK(verdict(r, "gouraud.I_Q").status == Status::Incorrect);
+  CHECK(rich_to_plain(verdict(r, "gouraud.I_Q").message) ==
+        "Expected $I_{Q} = 4.41$, and it does not follow from your earlier answers either.");
+}
+
+TEST_CASE("A mistake is recognised on top of the student's own earlier numbers", "[check]") {
+  const Marker m(rogers());
+  // Swapped weights from the student's I_A = 4.30: 0.6 × 4.30 + 0.4 × 4.5509 = 4.4004 → 4.40;
+  // from the key's I_A it would be 0.6 × 4.2040 + 0.4 × 4.5509 = 4.3428.
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.40}})");
+  const Verdict& q = verdict(r, "gouraud.I_Q");
+  CHECK(q.status == Status::Incorrect);
+  REQUIRE(q.mistake);
+  CHECK(mistake_code(*q.mistake) == "swapped-weights");
+  CHECK(rich_to_plain(q.message) ==
+        "You interchanged the weights of the two ends in the interpolation of $I_{Q}$: each end got the weight that "
+        "belongs to the other. Worked that way, $I_{Q} = 4.40$; the right value is 4.41.");
+}
+
+TEST_CASE("The mistake message gives the numbers a student can check", "[check]") {
+  const Marker m(rogers());
+  // Flat with V unnormalised (|V| = √3 = 1.73): R·V = 0.5411 × 1.7321 = 0.9372, so
+  // I = 0.15 + 10 (0.15 × 0.9119 + 0.8 × 0.9372²) = 8.5441.
+  const Report r = mark(m, R"({"answers": {"flat": 8.54}})");
+  const Verdict& v = verdict(r, "flat.I_P");
+  REQUIRE(v.mistake);
+  CHECK(mistake_code(*v.mistake) == "unnormalized-view");
+  CHECK(rich_to_plain(v.message) ==
+        "You used $V$ without dividing it by its length, $\\left|V\\right| = 1.73$. Worked that way, "
+        "$I_{P} = 8.54$; the right value is 3.86.");
+}
+
+TEST_CASE("Missing, unknown and given-data ids are reported and never counted", "[check]") {
+  const Marker m(rogers());
+  const Report r = mark(m, R"({"student": "s1", "answers": {"flat": 3.86, "gouraud.IA": 4.2, "given.ka": 0.15}})");
+  CHECK(verdict(r, "flat.I_P").status == Status::Correct);
+  CHECK(verdict(r, "gouraud.I_P").status == Status::Missing);
+  CHECK(verdict(r, "phong.I_P").status == Status::Missing);
+  CHECK(verdict(r, "gouraud.IA").status == Status::UnknownStep);
+  CHECK(verdict(r, "gouraud.IA").message ==
+        "There is no step \"gouraud.IA\" in this derivation (did you mean \"gouraud.I_A\"?); it is not marked.");
+  CHECK(verdict(r, "given.ka").message == "\"given.ka\" is data of the problem, not a step; it is not marked.");
+  CHECK(r.score == 1);
+  CHECK(r.max == 3);
+  CHECK(r.name() == "s1");
+}
+
+TEST_CASE("Weights and follow-through credit make the score", "[check]") {
+  const Marker m(rogers({{"required", {"gouraud.I_Q", "gouraud"}},
+                         {"weights", {{"gouraud", 3}}},
+                         {"follow_through_credit", 0.5}}));
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.45, "gouraud": 4.49}})");
+  CHECK(r.max == 4);
+  CHECK(r.score == Approx(0.5 * 1 + 0.5 * 3).margin(1e-12));
+  CHECK(r.passed());  // follow-through counts as right for the exit status
+}
+
+TEST_CASE("The checking object is validated like the rest of the problem", "[check]") {
+  CHECK(rules_error({{"tolerence", "abs:1"}}) ==
+        "rogers.json: /checking/tolerence: unknown key \"tolerence\" (did you mean \"tolerance\"?)");
+  CHECK(rules_error({{"required", {"gouraud.I_X"}}}) ==
+        "rogers.json: /checking/required/0: there is no step \"gouraud.I_X\" (did you mean \"gouraud.I_A\"?)");
+  CHECK(rules_error({{"required", {"gouraud", "gouraud.I_P"}}}) ==
+        "rogers.json: /checking/required/1: step \"gouraud.I_P\" is listed twice");
+  CHECK(rules_error({{"weights", {{"flat.N_P", 2}}}}) ==
+        "rogers.json: /checking/weights/flat.N_P: \"flat.N_P\" is not a required step (did you mean \"flat.I_P\"?)");
+  CHECK(rules_error({{"follow_through_credit", 2}}) ==
+        "rogers.json: /checking/follow_through_credit: expected a number from 0 to 1, got 2");
+  CHECK(rules_error({{"tolerance", "rel:x"}}) == "rogers.json: /checking/tolerance: rel: expected a number ≥ 0, got \"x\"");
+  CHECK(Marker(rogers({{"tolerance", "abs:0.1"}}), "decimals:3").rules().tolerance.spec() == "decimals:3");
+}
