@@ -35,3 +35,8 @@ foreach(problem ${PROBLEMS})
   add_test(NAME katex.${name}
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/katex_check.js $<TARGET_FILE:shadestep> ${problem})
 endforeach()
+
+# The checker on the notes' own numbers for Rogers' example, verdict by verdict.
+add_test(NAME check.notes-rogers
+  COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_notes.py $<TARGET_FILE:shadestep>
+          ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json ${CMAKE_CURRENT_SOURCE_DIR}/answers/notes-rogers.json)

@@ -1,0 +1,144 @@
+// `shadestep check` as a marker runs it: hostile answer files, exit statuses, the
+// gradebook with one broken submission, and the notes' own numbers.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRogers = SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json";
+
+// A fresh folder for one test's files.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("shadestep-check-" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string write(const std::string& name, const std::string& content) const {
+    std::ofstream(path / name, std::ios::binary) << content;
+    return (path / name).string();
+  }
+};
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+
+Run check(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  args.insert(args.begin(), "check");
+  const int status = shadestep::run_cli(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+TEST_CASE("Hostile answer files get one clear line and status 2", "[answers]") {
+  TempDir dir("hostile");
+  auto error_for = [&](const std::string& content) {
+    const std::string file = dir.write("a.json", content);
+    const Run r = check({kRogers, file});
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    const std::string prefix = file + ": ";
+    REQUIRE(r.err.rfind(prefix, 0) == 0);
+    return r.err.substr(prefix.size());
+  };
+  CHECK(error_for("marks: 4.2") == "line 1, column 1: invalid JSON: value - invalid literal; last read: 'm'\n");
+  CHECK(error_for("") == "the file is empty; expected a JSON object\n");
+  CHECK(error_for("[1, 2]") == "expected an object, got [1, 2]\n");
+  CHECK(error_for(R"({"answer": {}})") == "/answer: unknown key \"answer\" (did you mean \"answers\"?)\n");
+  CHECK(error_for(R"({"answers": [4.2]})") == "/answers: expected an object of answers by step id, got [4.2]\n");
+  CHECK(error_for(R"({"answers": {"flat": "4.2"}})") == "/answers/flat: expected a number, got \"4.2\"\n");
+  CHECK(error_for(R"({"answers": {"flat": [1, 2, 3]}})") == "/answers/flat: expected a number, got [1, 2, 3]\n");
+  CHECK(error_for(R"({"answers": {"flat.N_P": [0.1, 0.2]}})") == "/answers/flat.N_P: expected 3 numbers, got [0.1, 0.2]\n");
+  CHECK(error_for(R"({"answers": {"flat": 1e300}})") == "/answers/flat: 1e+300 is out of range (at most 1e9 in size)\n");
+  CHECK(error_for(R"({"student": 7, "answers": {}})") == "/student: expected a string, got 7\n");
+  CHECK(error_for(R"({"answers": {"flat": 3.86, "flat.I_P": 3.86}})") ==
+        "/answers/flat.I_P: \"flat\" and \"flat.I_P\" are the same step; give it once\n");
+  CHECK(error_for(std::string(100, '[') + std::string(100, ']')) == "JSON nested deeper than 64 levels\n");
+}
+
+TEST_CASE("A million answer ids are refused without marking them", "[answers]") {
+  TempDir dir("million");
+  std::string big = R"({"answers": {)";
+  for (int i = 0; i < 1000000; ++i) big += (i ? "," : "") + ("\"x" + std::to_string(i) + "\": 1");
+  big += "}}";
+  const std::string file = dir.write("big.json", big);
+  const Run r = check({kRogers, file});
+  CHECK(r.status == 2);
+  CHECK(r.err == file + ": /answers: 1000000 answers; at most 10000 are read, and this derivation has 39 steps\n");
+}
+
+TEST_CASE("Ids that are no step are reported, not counted, and do not fail the run", "[answers]") {
+  TempDir dir("unknown");
+  const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86, "gouraud": 4.47, "phong": 4.49, "nonsense": [1]}})");
+  const Run r = check({kRogers, file, "--format", "json"});
+  CHECK(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["format"] == "shadestep-check/1");
+  CHECK(j["score"] == 3);
+  CHECK(j["max"] == 3);
+  CHECK(j["verdicts"][3]["id"] == "nonsense");
+  CHECK(j["verdicts"][3]["status"] == "unknown-step");
+  CHECK(j["verdicts"][3]["given"] == nlohmann::json::array({1}));
+}
+
+TEST_CASE("Status 1 when a required step is wrong, 2 for a bad tolerance", "[answers]") {
+  TempDir dir("status");
+  const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86, "gouraud": 4.60, "phong": 4.49}})");
+  CHECK(check({kRogers, file}).status == 1);
+  CHECK(check({kRogers, file, "--tolerance", "abs:0.2"}).status == 0);
+  const Run bad = check({kRogers, file, "--tolerance", "abs"});
+  CHECK(bad.status == 2);
+  CHECK(bad.err == "--tolerance: abs: expected a number ≥ 0, got \"\"\n");
+  const Run two = check({kRogers, file, file});
+  CHECK(two.status == 2);
+  CHECK(two.err == "check: several answer files need --gradebook FILE to write the marks to\n");
+}
+
+TEST_CASE("The gradebook marks every submission and gives a broken one a row that says why", "[answers]") {
+  TempDir dir("gradebook");
+  const fs::path subs = dir.path / "subs";
+  fs::create_directories(subs);
+  std::ofstream(subs / "alice.json") << R"({"student": "alice", "answers": {"flat": 3.86, "gouraud": 4.47, "phong": 4.49}})";
+  std::ofstream(subs / "bob.json") << R"({"student": "bob", "answers": {"flat": 3.86, "gouraud": 4.60}})";
+  std::ofstream(subs / "broken.json") << R"({"answers": {"flat": })";
+  std::ofstream(subs / "notes.txt") << "not a submission";
+  const std::string csv = (dir.path / "grades.csv").string();
+  const Run r = check({kRogers, subs.string(), "--gradebook", csv});
+  CHECK(r.status == 1);
+  const std::string s = subs.string();
+  CHECK(read(csv) ==
+        "student,file,score,max,flat.I_P,gouraud.I_P,phong.I_P,error\n"
+        "alice," + s + "/alice.json,3,3,correct,correct,correct,\n"
+        "bob," + s + "/bob.json,1,3,correct,incorrect,missing,\n" +
+        s + "/broken.json," + s + "/broken.json,,,,,,\"" + s +
+        "/broken.json: line 1, column 22: invalid JSON: value - unexpected '}'; expected '[', '{', or a literal\"\n");
+  CHECK(r.out == "alice: 3 of 3\nbob: 1 of 3\n" + s + "/broken.json: not marked: line 1, column 22: invalid JSON: "
+                 "value - unexpected '}'; expected '[', '{', or a literal\n");
+}
+
+TEST_CASE("A spreadsheet formula in a student's name is kept as text", "[answers]") {
+  TempDir dir("formula");
+  const std::string file = dir.write("a.json", R"J({"student": "=HYPERLINK(\"x\",\"y\")", "answers": {}})J");
+  const std::string csv = (dir.path / "grades.csv").string();
+  CHECK(check({kRogers, file, "--gradebook", csv}).status == 1);
+  CHECK(read(csv).find("\n\"'=HYPERLINK(\"\"x\"\",\"\"y\"\")\",") != std::string::npos);
+}

@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""End to end: mark the notes' own numbers for Rogers' example (tests/answers/notes-rogers.json,
+read off shared/seeds/shading-notes.txt) and check each verdict against a hand analysis.
+
+Usage: check_notes.py SHADESTEP PROBLEM ANSWERS
+"""
+import json
+import subprocess
+import sys
+
+# Worked by hand from the notes' numbers (key values from the reference):
+EXPECTED = {
+    "given.Vhat": "incorrect",         # the notes write 0.78 for the k component of V/|V| = 0.58
+    "flat.N_P": "correct",
+    "flat.NdotL_P": "correct",
+    "flat.R_P": "correct",             # 2 x 0.91 x (-0.21) = -0.38: within rounding of the key's -0.374
+    "flat.RdotV_P": "correct",
+    "flat.I_P": "follow-through",      # 0.15 + 10 (0.15 x 0.91 + 0.8 x 0.55^2) = 3.935; the key is 3.86
+    "gouraud.N_A": "correct",
+    "gouraud.N_B": "correct",
+    "gouraud.N_C": "correct",
+    "gouraud.I_A": "correct",          # 4.25 against 4.204: the issue's own requirement
+    "gouraud.I_B": "incorrect",        # 0.15 + 10 (0.15 + 0.30): each term rounded up, then x 10; the key is 4.55
+    "gouraud.I_C": "correct",          # 4.45 against 4.478
+    "gouraud.I_Q": "follow-through",   # 0.4 x 4.25 + 0.6 x 4.65 = 4.49
+    "gouraud.I_R": "follow-through",   # 0.7 x 4.65 + 0.3 x 4.45 = 4.59
+    "gouraud.I_P": "follow-through",   # 0.5 x 4.49 + 0.5 x 4.59 = 4.54
+    "phong.N_Q": "correct",
+    "phong.N_R": "correct",
+    "phong.N_P": "correct",
+    "phong.NdotL_P": "correct",
+    "phong.R_P": "correct",
+    "phong.I_P": "incorrect",          # the notes' 4.65; from their R_P and N.L it would be 4.60, the key is 4.49
+}
+
+
+def main():
+    binary, problem, answers = sys.argv[1:4]
+    run = subprocess.run([binary, "check", problem, answers, "--format", "json"], capture_output=True, text=True)
+    failures = []
+    if run.returncode != 1:
+        failures.append(f"exit status {run.returncode}, expected 1 (some answers wrong): {run.stderr}")
+    report = json.loads(run.stdout)
+    got = {v["id"]: v["status"] for v in report["verdicts"]}
+    for step, status in EXPECTED.items():
+        if got.get(step) != status:
+            failures.append(f"{step}: {got.get(step)}, expected {status}")
+    if (report["score"], report["max"]) != (2, 3):
+        failures.append(f"score {report['score']} of {report['max']}, expected 2 of 3")
+    for f in failures:
+        print("FAIL", f)
+    print(f"{len(EXPECTED) - len(failures)} verdicts as expected, {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
