@@ -387,8 +387,9 @@ std::string step_words(const std::string& id) {
   static const std::map<std::string, std::string> kTechnique{
       {"given", "Given"}, {"flat", "Flat"}, {"gouraud", "Gouraud"}, {"phong", "Phong"}};
   static const std::map<std::string, std::string> kWhat{
-      {"N", "normal"}, {"Nhat", "unit normal"}, {"NdotL", "N̂·L̂"}, {"R", "reflected ray"},
-      {"RdotV", "R̂·V̂"}, {"I", "intensity"}, {"Lhat", "unit vector towards the light"},
+      {"N", "normal"}, {"Nhat", "unit normal"}, {"interpolated N", "interpolated normal"},
+      {"NdotL", "cosine between normal and light"}, {"R", "reflected ray"},
+      {"RdotV", "cosine between reflected ray and eye"}, {"I", "intensity"}, {"Lhat", "unit vector towards the light"},
       {"Vhat", "unit vector towards the eye"}, {"Hhat", "halfway vector"}};
   const size_t dot_at = id.find('.');
   if (dot_at == std::string::npos) return id;
@@ -398,7 +399,10 @@ std::string step_words(const std::string& id) {
     rest = rest.substr(0, at);
   }
   const size_t underscore = rest.find('_');
-  const std::string what = rest.substr(0, underscore);
+  std::string what = rest.substr(0, underscore);
+  // Flat's N_P is already the unit normal; Phong's N_Q, N_R, N_P are interpolated.
+  if (what == "N" && id.rfind("flat.", 0) == 0) what = "Nhat";
+  if (what == "N" && id.rfind("phong.", 0) == 0) what = "interpolated N";
   const std::string where = underscore == std::string::npos ? "" : " at " + rest.substr(underscore + 1);
   auto t = kTechnique.find(id.substr(0, dot_at));
   auto w = kWhat.find(what);

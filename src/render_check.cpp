@@ -67,7 +67,8 @@ std::string check_markdown(const Marker& marker, const Report& report) {
   std::string out = "# Marking: " + markdown_escape(key.title) + "\n\n";
   out += "Answers of **" + markdown_escape(report.name()) + "**" +
          (report.student.empty() ? "" : " (" + markdown_escape(report.file) + ")") +
-         ", marked with tolerance `" + marker.rules().tolerance.spec() + "`.\n\n";
+         ": **" + score_text(report.score) + " out of " + score_text(report.max) + "**. Tolerance `" +
+         marker.rules().tolerance.spec() + "`: " + marker.rules().tolerance.describe() + ".\n\n";
   out += "| Step | Given | Key | Accepted | Verdict |\n|---|---|---|---|---|\n";
   for (const auto& v : report.verdicts) {
     std::string given = "—", expected = "—", accepted = "—";

@@ -74,6 +74,19 @@ std::string Tolerance::spec() const {
   return "";
 }
 
+std::string Tolerance::describe() const {
+  switch (kind) {
+    case Kind::Abs: return fmt::format("a value is accepted within {} of the key", amount);
+    case Kind::Rel: return fmt::format("a value is accepted within {}% of the key", amount * 100);
+    case Kind::SigFigs: return fmt::format("a value is accepted when it is the key to {} significant figures", digits);
+    case Kind::Decimals: return fmt::format("a value is accepted when it is the key to {} decimal places", digits);
+    case Kind::Rounding:
+      return fmt::format("a value is accepted when rounding every intermediate value to {} decimal places can give it",
+                         digits);
+  }
+  return "";
+}
+
 Tolerance parse_tolerance(const std::string& text, int default_decimals, const std::string& file,
                           const std::string& pointer) {
   auto fail = [&](const std::string& message) { throw InputError(file, pointer, message); };

@@ -21,6 +21,7 @@ struct Tolerance {
   int digits = 2;     // S or K
 
   std::string spec() const;  // "rounding:2", as it would be written
+  std::string describe() const;  // the same in a sentence, for a report
 };
 
 // Parses "abs:A", "rel:R", "sigfigs:S", "decimals:K", "rounding:K" or "rounding" (K is then
