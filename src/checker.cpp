@@ -244,7 +244,21 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
     : problem_(std::move(problem)), key_(solve(problem_)), rules_(read_checking_rules(problem_, key_, tolerance)) {
   key_ranges_ = accepted_ranges(key_, rules_.tolerance);
   for (Mistake m : all_mistakes()) {
-    if (auto w = try_work({}, m)) mistaken_.emplace_back(m, std::move(*w));
+    auto w = try_work({}, m);
+    if (!w) continue;
+    // A step is affected when it is built with the mistake, reads an affected step, or
+    // comes out different (a branch taken differently, such as a specular term dropped).
+    std::set<std::string>& affected = affected_[m];
+    for (const auto& s : w->d.steps()) {
+      const Step* k = key_.find_step(s.id);
+      bool changed = s.mistaken || !k || k->value.is_vector != s.value.is_vector ||
+                     (s.value.is_vector ? (k->value.v.x != s.value.v.x || k->value.v.y != s.value.v.y ||
+                                           k->value.v.z != s.value.v.z)
+                                        : k->value.s != s.value.s);
+      for (const auto& r : references(s.formula)) changed = changed || affected.count(r);
+      if (changed) affected.insert(s.id);
+    }
+    mistaken_.emplace_back(m, std::move(*w));
   }
 }
 
@@ -323,6 +337,7 @@ Report Marker::mark(const Submission& sub) const {
         double best = INFINITY;
         const Worked* best_worked = nullptr;
         for (const auto& [m, worked] : mistaken_) {
+          if (!affected_.at(m).count(id)) continue;
           const std::optional<Worked>& own = with_mistake(m);
           for (const Worked* w : {&worked, own ? &*own : nullptr}) {
             if (!w || !w->d.find_step(id) || !within(given, w->ranges.at(id))) continue;

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,9 @@ class Marker {
   CheckingRules rules_;
   Ranges key_ranges_;
   std::vector<std::pair<Mistake, Worked>> mistaken_;  // each mistake made on the key's own numbers
+  // For each mistake, the steps it can change: a student's value for any other step is
+  // never explained by it, so the derivation on their numbers need not be worked out.
+  std::map<Mistake, std::set<std::string>> affected_;
 };
 
 // The step in words for a report: "Gouraud: intensity at A".
