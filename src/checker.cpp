@@ -80,6 +80,8 @@ std::string explain(Mistake m, const Derivation& key, const Derivation& wrong, c
     if (s->mistaken) made.push_back(s);
   }
   std::sort(made.begin(), made.end());
+  // Only a changed branch (say, a specular term now dropped) links id to the mistake.
+  if (made.empty()) return "You " + mistake_summary(m) + ".";
   auto symbols = [&]() {
     std::vector<std::string> out;
     for (const Step* s : made) out.push_back(math(s->symbol));

@@ -93,7 +93,6 @@ std::string check_markdown(const Marker& marker, const Report& report) {
 }
 
 nlohmann::json check_json(const Marker& marker, const Report& report) {
-  (void)marker;
   nlohmann::json verdicts = nlohmann::json::array();
   for (const auto& v : report.verdicts) {
     nlohmann::json j{{"id", v.id}, {"status", status_name(v.status)}, {"message", rich_to_plain(v.message)}};
