@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli_check.h"
 #include "error.h"
 #include "figure.h"
 #include "output_file.h"
@@ -163,6 +164,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   app.require_subcommand(1);
   SolveArgs solve_args;
   add_solve(app, solve_args);
+  CheckArgs check_args;
+  add_check(app, check_args);
 
   if (!args.empty() && !args[0].empty() && args[0][0] != '-') {
     std::vector<std::string> commands;
@@ -192,6 +195,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   try {
     if (app.got_subcommand("solve")) return run_solve(solve_args, out);
+    if (app.got_subcommand("check")) return run_check(check_args, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kExitBadInput;
