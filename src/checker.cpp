@@ -244,7 +244,7 @@ CheckingRules read_checking_rules(const Problem& p, const Derivation& key, const
 
 Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
     : problem_(std::move(problem)), key_(solve(problem_)), rules_(read_checking_rules(problem_, key_, tolerance)) {
-  key_ranges_ = accepted_ranges(key_, rules_.tolerance);
+  key_ranges_ = ranges_for(key_, {}, Mistake::None);
   for (Mistake m : all_mistakes()) {
     auto w = try_work({}, m);
     if (!w) continue;
@@ -269,8 +269,35 @@ Marker::Worked Marker::work(const std::map<std::string, Value>& bound, Mistake m
   options.bound = bound;
   options.mistake = mistake;
   Derivation d = solve(problem_, options);
-  Ranges r = accepted_ranges(d, rules_.tolerance);
+  Ranges r = ranges_for(d, bound, mistake);
   return {std::move(d), std::move(r)};
+}
+
+// Under rounding:K a student who rounds every step to K places and carries the rounded
+// numbers on reaches the values of the derivation worked with carry: displayed at K places,
+// which can lie further from the exact ones than one step's rounding explains (for Rogers'
+// flat I_P at K = 2: 3.94 against 3.86). Both are honest, so both ranges are accepted.
+Ranges Marker::ranges_for(const Derivation& d, const std::map<std::string, Value>& bound, Mistake mistake) const {
+  Ranges r = accepted_ranges(d, rules_.tolerance);
+  if (rules_.tolerance.kind != Tolerance::Kind::Rounding) return r;
+  SolveOptions by_hand;
+  by_hand.bound = bound;
+  by_hand.mistake = mistake;
+  by_hand.carry = Carry::Displayed;
+  by_hand.decimals = rules_.tolerance.digits;
+  std::optional<Derivation> hand;
+  try {
+    hand = solve(problem_, by_hand);
+  } catch (const InputError&) {
+    return r;  // the rounded numbers make a step impossible: only the exact chain counts
+  }
+  for (const auto& [id, range] : accepted_ranges(*hand, rules_.tolerance)) {
+    auto it = r.find(id);
+    if (it == r.end() || it->second.is_vector != range.is_vector) continue;
+    it->second.s = hull(it->second.s, range.s);
+    for (int i = 0; i < 3; ++i) it->second.v[i] = hull(it->second.v[i], range.v[i]);
+  }
+  return r;
 }
 
 // A student's numbers (or a mistake) can make a step impossible: a normal of length 0, a

@@ -65,6 +65,7 @@ class Marker {
 
   const Problem& problem() const { return problem_; }
   const Derivation& key() const { return key_; }
+  const Ranges& key_ranges() const { return key_ranges_; }  // what is accepted for each step
   const CheckingRules& rules() const { return rules_; }
 
   Submission load(const std::string& path) const;
@@ -77,6 +78,9 @@ class Marker {
   };
   Worked work(const std::map<std::string, Value>& bound, Mistake mistake) const;
   std::optional<Worked> try_work(const std::map<std::string, Value>& bound, Mistake mistake) const;
+  // The accepted ranges of d's steps: with rounding:K, widened to take in the same
+  // derivation worked as by hand (carry: displayed at K places).
+  Ranges ranges_for(const Derivation& d, const std::map<std::string, Value>& bound, Mistake mistake) const;
 
   Problem problem_;
   Derivation key_;

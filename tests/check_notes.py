@@ -15,14 +15,16 @@ EXPECTED = {
     "flat.NdotL_P": "correct",
     "flat.R_P": "correct",             # 2 x 0.91 x (-0.21) = -0.38: within rounding of the key's -0.374
     "flat.RdotV_P": "correct",
-    "flat.I_P": "follow-through",      # 0.15 + 10 (0.15 x 0.91 + 0.8 x 0.55^2) = 3.935; the key is 3.86
+    "flat.I_P": "correct",             # 0.15 + 10 (0.15 x 0.91 + 0.8 x 0.55^2) = 3.935: what rounding every
+                                       # step to 2 places reaches (3.94), though the exact value is 3.86
     "gouraud.N_A": "correct",
     "gouraud.N_B": "correct",
     "gouraud.N_C": "correct",
     "gouraud.I_A": "correct",          # 4.25 against 4.204: the issue's own requirement
     "gouraud.I_B": "incorrect",        # 0.15 + 10 (0.15 + 0.30): each term rounded up, then x 10; the key is 4.55
     "gouraud.I_C": "correct",          # 4.45 against 4.478
-    "gouraud.I_Q": "follow-through",   # 0.4 x 4.25 + 0.6 x 4.65 = 4.49
+    "gouraud.I_Q": "correct",          # 0.4 x 4.25 + 0.6 x 4.65 = 4.49, within reach of rounding every
+                                       # step to 2 places (that chain gives 4.48)
     "gouraud.I_R": "follow-through",   # 0.7 x 4.65 + 0.3 x 4.45 = 4.59
     "gouraud.I_P": "follow-through",   # 0.5 x 4.49 + 0.5 x 4.59 = 4.54
     "phong.N_Q": "correct",

@@ -47,16 +47,17 @@ std::string rules_error(const nlohmann::json& checking) {
 
 TEST_CASE("Follow-through credits each step of a chain worked correctly from a wrong start", "[check]") {
   const Marker m(rogers());
-  // Key: I_A = 4.2040, I_B = 4.5509, I_R = 4.5290. The student's I_A = 4.30 is wrong; by hand
-  // I_Q = 0.4 × 4.30 + 0.6 × 4.5509 = 4.4505 → 4.45, and I_P = 0.5 × 4.45 + 0.5 × 4.5290 = 4.4895 → 4.49.
-  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.45, "gouraud": 4.49}})");
+  // Key: I_A = 4.2040, I_B = 4.5509, I_R = 4.5290; rounding every step to 2 places reaches
+  // I_A = 4.34 at most, so the student's I_A = 5.00 is wrong. By hand
+  // I_Q = 0.4 × 5.00 + 0.6 × 4.5509 = 4.7305 → 4.73, and I_P = 0.5 × 4.73 + 0.5 × 4.5290 = 4.6295 → 4.63.
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 5.00, "gouraud.I_Q": 4.73, "gouraud": 4.63}})");
   CHECK(verdict(r, "gouraud.I_A").status == Status::Incorrect);
   CHECK(rich_to_plain(verdict(r, "gouraud.I_A").message) == "Expected $I_{A} = 4.20$.");
   const Verdict& q = verdict(r, "gouraud.I_Q");
   CHECK(q.status == Status::FollowThrough);
   CHECK(q.used == std::vector<std::string>{"gouraud.I_A"});
   CHECK(rich_to_plain(q.message) ==
-        "Not the key's 4.41, but it follows correctly from your $I_{A} = 4.30$, which gives $I_{Q} = 4.45$.");
+        "Not the key's 4.41, but it follows correctly from your $I_{A} = 5.00$, which gives $I_{Q} = 4.73$.");
   const Verdict& p = verdict(r, "gouraud.I_P");
   CHECK(p.status == Status::FollowThrough);
   CHECK(p.used == std::vector<std::string>{"gouraud.I_Q"});
@@ -67,7 +68,7 @@ TEST_CASE("Follow-through credits each step of a chain worked correctly from a w
 
 TEST_CASE("A value that follows from nothing the student wrote is incorrect", "[check]") {
   const Marker m(rogers());
-  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.60}})");
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 5.00, "gouraud.I_Q": 4.60}})");
   CHECK(verdict(r, "gouraud.I_Q").status == Status::Incorrect);
   CHECK(rich_to_plain(verdict(r, "gouraud.I_Q").message) ==
         "Expected $I_{Q} = 4.41$, and it does not follow from your earlier answers either.");
@@ -75,16 +76,16 @@ TEST_CASE("A value that follows from nothing the student wrote is incorrect", "[
 
 TEST_CASE("A mistake is recognised on top of the student's own earlier numbers", "[check]") {
   const Marker m(rogers());
-  // Swapped weights from the student's I_A = 4.30: 0.6 × 4.30 + 0.4 × 4.5509 = 4.4004 → 4.40;
+  // Swapped weights from the student's I_A = 5.00: 0.6 × 5.00 + 0.4 × 4.5509 = 4.8204 → 4.82;
   // from the key's I_A it would be 0.6 × 4.2040 + 0.4 × 4.5509 = 4.3428.
-  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.40}})");
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 5.00, "gouraud.I_Q": 4.82}})");
   const Verdict& q = verdict(r, "gouraud.I_Q");
   CHECK(q.status == Status::Incorrect);
   REQUIRE(q.mistake);
   CHECK(mistake_code(*q.mistake) == "swapped-weights");
   CHECK(rich_to_plain(q.message) ==
         "You interchanged the weights of the two ends in the interpolation of $I_{Q}$: each end got the weight that "
-        "belongs to the other. Worked that way, $I_{Q} = 4.40$; the right value is 4.41.");
+        "belongs to the other. Worked that way, $I_{Q} = 4.82$; the right value is 4.41.");
 }
 
 TEST_CASE("The mistake message gives the numbers a student can check", "[check]") {
@@ -119,7 +120,7 @@ TEST_CASE("Weights and follow-through credit make the score", "[check]") {
   const Marker m(rogers({{"required", {"gouraud.I_Q", "gouraud"}},
                          {"weights", {{"gouraud", 3}}},
                          {"follow_through_credit", 0.5}}));
-  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 4.30, "gouraud.I_Q": 4.45, "gouraud": 4.49}})");
+  const Report r = mark(m, R"({"answers": {"gouraud.I_A": 5.00, "gouraud.I_Q": 4.73, "gouraud": 4.63}})");
   CHECK(r.max == 4);
   CHECK(r.score == Approx(0.5 * 1 + 0.5 * 3).margin(1e-12));
   CHECK(r.passed());  // follow-through counts as right for the exit status
@@ -138,4 +139,18 @@ TEST_CASE("The checking object is validated like the rest of the problem", "[che
         "rogers.json: /checking/follow_through_credit: expected a number from 0 to 1, got 2");
   CHECK(rules_error({{"tolerance", "rel:x"}}) == "rogers.json: /checking/tolerance: rel: expected a number ≥ 0, got \"x\"");
   CHECK(Marker(rogers({{"tolerance", "abs:0.1"}}), "decimals:3").rules().tolerance.spec() == "decimals:3");
+}
+
+TEST_CASE("rounding:2 accepts the final answers of a student who rounds every step", "[check]") {
+  const Marker m(rogers());
+  // Rounding every step to 2 places and carrying the rounded numbers on gives flat 3.94
+  // (worked by hand in shading_test.cpp), Gouraud 4.52 and Phong 4.47 (the reference's
+  // carry-displayed chain): further from the exact 3.86, 4.47 and 4.49 than one step's
+  // rounding explains, but honest.
+  const Report r = mark(m, R"({"answers": {"flat": 3.94, "gouraud": 4.52, "phong": 4.47}})");
+  for (const auto& v : r.verdicts) CHECK(v.status == Status::Correct);
+  CHECK(r.score == 3);
+  // Yet a number that neither the exact nor the rounded chain comes near is not.
+  const Report wrong = mark(m, R"({"answers": {"flat": 4.05}})");
+  CHECK(verdict(wrong, "flat.I_P").status == Status::Incorrect);
 }

@@ -46,7 +46,7 @@ TEST_CASE("Every mistake changes a final intensity on at least two problems, and
   for (const auto& file : problems()) {
     const Problem problem = load_problem(file);
     const Marker marker(problem);  // the problem's own tolerance, rounding:K
-    const Ranges key_ranges = accepted_ranges(marker.key(), marker.rules().tolerance);
+    const Ranges& key_ranges = marker.key_ranges();
     for (Mistake m : all_mistakes()) {
       INFO(file << " with " << mistake_code(m));
       const nlohmann::json ref = reference(file, m);
