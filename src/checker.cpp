@@ -276,10 +276,14 @@ Marker::Worked Marker::work(const std::map<std::string, Value>& bound, Mistake m
 // Under rounding:K a student who rounds every step to K places and carries the rounded
 // numbers on reaches the values of the derivation worked with carry: displayed at K places,
 // which can lie further from the exact ones than one step's rounding explains (for Rogers'
-// flat I_P at K = 2: 3.94 against 3.86). Both are honest, so both ranges are accepted.
+// flat I_P at K = 2: 3.94 against 3.86). Both are honest, and a student who carries some
+// steps more exactly lands between them, so the range of a right answer (or of one that
+// follows through) spans both. A mistake is named on narrower evidence: only when the
+// student's value is within rounding of the mistaken derivation itself, so that the value
+// the message quotes is the one the student's matches.
 Ranges Marker::ranges_for(const Derivation& d, const std::map<std::string, Value>& bound, Mistake mistake) const {
   Ranges r = accepted_ranges(d, rules_.tolerance);
-  if (rules_.tolerance.kind != Tolerance::Kind::Rounding) return r;
+  if (rules_.tolerance.kind != Tolerance::Kind::Rounding || mistake != Mistake::None) return r;
   SolveOptions by_hand;
   by_hand.bound = bound;
   by_hand.mistake = mistake;

@@ -78,8 +78,8 @@ class Marker {
   };
   Worked work(const std::map<std::string, Value>& bound, Mistake mistake) const;
   std::optional<Worked> try_work(const std::map<std::string, Value>& bound, Mistake mistake) const;
-  // The accepted ranges of d's steps: with rounding:K, widened to take in the same
-  // derivation worked as by hand (carry: displayed at K places).
+  // The accepted ranges of d's steps: with rounding:K and no mistake, widened to take in
+  // the same derivation worked as by hand (carry: displayed at K places).
   Ranges ranges_for(const Derivation& d, const std::map<std::string, Value>& bound, Mistake mistake) const;
 
   Problem problem_;
