@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "quantities.h"
+#include "vertex_normals.h"
+
 namespace shadestep {
 
 void interpolate(Derivation& d, Weights weights, const Interpolation& w) {
@@ -19,6 +22,27 @@ void interpolate(Derivation& d, Weights weights, const Interpolation& w) {
         "when the point is at {0}. Every interpolation here follows the notes in the same way.",
         w.from_name, w.to_name, w.ratio_words));
   }
+}
+
+std::string interpolate_along_scan_line(Derivation& d, const Problem& p, const ScanLine& line) {
+  const std::string stem = line.technique + ".";
+  const auto& [Q, R] = p.point.edges;
+  for (size_t i = 0; i < 2; ++i) {
+    const EdgePoint& e = p.point.edges[i];
+    const std::string ratio_words = e.from + e.name + "/" + e.from + e.to;
+    interpolate(d, p.weights,
+                {stem + line.at_point + e.name, line.technique, line.edge_title(e, ratio_words),
+                 named_symbol(line.symbol, e.name), stem + line.at_vertex + e.from, stem + line.at_vertex + e.to,
+                 e.from, e.to, quantities::ratio(i), ratio_words, i == 0});
+  }
+  const std::string& P = p.point.name;
+  const std::string span_words = Q.name + P + "/" + Q.name + R.name;
+  const std::string id = stem + line.at_point + P;
+  interpolate(d, p.weights,
+              {id, line.technique, line.span_title(span_words), named_symbol(line.symbol, P),
+               stem + line.at_point + Q.name, stem + line.at_point + R.name, Q.name, R.name,
+               quantities::span_ratio, span_words});
+  return id;
 }
 
 }  // namespace shadestep

@@ -1,6 +1,7 @@
 // Linear interpolation along an edge or a scan line, under either weight convention.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "derivation.h"
@@ -25,5 +26,20 @@ struct Interpolation {
 // and, under notes when explain_convention is set, a remark saying which end gets which
 // weight, so that no reader takes the notes' formula for plain linear interpolation.
 void interpolate(Derivation& d, Weights weights, const Interpolation& what);
+
+// A quantity carried from the vertices to the point: along both edges to Q and R, then
+// along the scan line to P, the way Gouraud carries intensities and Phong normals.
+struct ScanLine {
+  std::string technique;  // "gouraud"
+  std::string at_vertex;  // id stem of the values at the vertices: "I_" for gouraud.I_A
+  std::string at_point;   // id stem of the interpolated values: "I_" for gouraud.I_Q
+  std::string symbol;     // "I": I_Q, I_R, I_P
+  // The sentences: for an edge point (with its ratio in words, "AQ/AB"), and for the point.
+  std::function<std::string(const EdgePoint&, const std::string& ratio_words)> edge_title;
+  std::function<std::string(const std::string& span_words)> span_title;
+};
+
+// Adds the three interpolations and returns the id of the value at the point.
+std::string interpolate_along_scan_line(Derivation& d, const Problem& p, const ScanLine& line);
 
 }  // namespace shadestep

@@ -5,7 +5,6 @@
 #include "error.h"
 #include "illumination.h"
 #include "interpolation.h"
-#include "quantities.h"
 #include "vertex_normals.h"
 
 namespace shadestep {
@@ -22,25 +21,18 @@ double shade_phong(Derivation& d, const Problem& p) {
     }
   }
   const auto& [Q, R] = p.point.edges;
-  for (size_t i = 0; i < 2; ++i) {
-    const EdgePoint& e = p.point.edges[i];
-    const std::string ratio_words = e.from + e.name + "/" + e.from + e.to;
-    interpolate(d, p.weights,
-                {"phong.N_" + e.name, "phong",
-                 fmt::format("Phong shading interpolates normals, not intensities: the normal at {} "
-                             "from the unit normals at {} and {}.", e.name, e.from, e.to),
-                 named_symbol("N", e.name), "phong.Nhat_" + e.from, "phong.Nhat_" + e.to, e.from, e.to,
-                 quantities::ratio(i), ratio_words, i == 0});
-  }
   const std::string& P = p.point.name;
-  const std::string span_words = Q.name + P + "/" + Q.name + R.name;
-  const std::string N = "phong.N_" + P, Nhat = "phong.Nhat_" + P;
-  interpolate(d, p.weights,
-              {N, "phong",
-               fmt::format("The normal at {} is interpolated along the scan line from those at {} and {}.",
-                           P, Q.name, R.name),
-               named_symbol("N", P), "phong.N_" + Q.name, "phong.N_" + R.name, Q.name, R.name,
-               quantities::span_ratio, span_words});
+  const ScanLine normals{
+      "phong", "Nhat_", "N_", "N",
+      [](const EdgePoint& e, const std::string&) {
+        return fmt::format("Phong shading interpolates normals, not intensities: the normal at {} from the unit "
+                           "normals at {} and {}.", e.name, e.from, e.to);
+      },
+      [&](const std::string&) {
+        return fmt::format("The normal at {} is interpolated along the scan line from those at {} and {}.", P,
+                           Q.name, R.name);
+      }};
+  const std::string N = interpolate_along_scan_line(d, p, normals), Nhat = "phong.Nhat_" + P;
   if (length(d.carried(N).v) < 1e-9) {
     throw InputError(p.file, p.point.pointer,
                      fmt::format("the interpolated Phong normal at {} has length 0, so it has no direction", P));
