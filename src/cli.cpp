@@ -128,15 +128,10 @@ int run_solve(SolveArgs a, std::ostream& out) {
     return kExitOk;
   }
 
-  const std::vector<std::string> svgs = a.figures.empty() ? std::vector<std::string>{} : figure_paths(a.files, a.figures);
-  if (!a.figures.empty()) {
-    std::error_code ec;
-    fs::create_directories(a.figures, ec);
-    if (ec) throw InputError(a.figures, "", "cannot create the folder for the figures: " + ec.message());
-    for (size_t i = 0; i < problems.size(); ++i) {
-      write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
-    }
+  if (!a.figures.empty() && a.format == "tex") {
+    throw InputError(a.figures, "", "--figures is for Markdown; LaTeX draws each figure in TikZ inside the document");
   }
+  const std::vector<std::string> svgs = a.figures.empty() ? std::vector<std::string>{} : figure_paths(a.files, a.figures);
   std::vector<DocumentProblem> entries;
   for (size_t i = 0; i < problems.size(); ++i) {
     std::string figure;
@@ -152,7 +147,25 @@ int run_solve(SolveArgs a, std::ostream& out) {
   const std::optional<std::string> tmpl = a.template_path.empty() ? std::nullopt : std::optional(a.template_path);
   content = a.format == "tex" ? render_latex(entries, document, a.fragment, tmpl) : render_markdown(entries, document, tmpl);
   if (pdf) content = typeset_pdf(content, a.output);
-  emit(content, a.output, inputs, out);
+  // The document first, then its figures: a failure before (bad input, a LaTeX error, an
+  // output that cannot be written) leaves no figure behind, and a figure that cannot be
+  // written takes the document that links it away again.
+  const bool to_file = !a.output.empty() && a.output != "-";
+  if (to_file || a.figures.empty()) emit(content, a.output, inputs, out);
+  if (!a.figures.empty()) {
+    try {
+      std::error_code ec;
+      fs::create_directories(a.figures, ec);
+      if (ec) throw InputError(a.figures, "", "cannot create the folder for the figures: " + ec.message());
+      for (size_t i = 0; i < problems.size(); ++i) {
+        write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
+      }
+    } catch (const InputError&) {
+      if (to_file) fs::remove(a.output);
+      throw;
+    }
+    if (!to_file) emit(content, a.output, inputs, out);
+  }
   return kExitOk;
 }
 

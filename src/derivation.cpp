@@ -93,6 +93,7 @@ const Step& Derivation::add_step(std::string id, std::string technique, std::str
             render_terms(formula, text, false), render_terms(formula, text, true)};
   Quantity q{id, std::move(symbol), symbol_compound, value, false};
   if (!quantities_.emplace(id, q).second) throw std::logic_error("step defined twice: " + id);
+  step_index_.emplace(id, steps_.size());
   steps_.push_back(std::move(step));
   return steps_.back();
 }
@@ -105,10 +106,8 @@ IntervalValue Derivation::evaluate_interval(const Step& step,
 void Derivation::remark(std::string sentence) { steps_.back().remarks.push_back(std::move(sentence)); }
 
 const Step* Derivation::find_step(const std::string& id) const {
-  for (const auto& s : steps_) {
-    if (s.id == id) return &s;
-  }
-  return nullptr;
+  auto it = step_index_.find(id);
+  return it == step_index_.end() ? nullptr : &steps_[it->second];
 }
 
 }  // namespace shadestep

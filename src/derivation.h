@@ -107,6 +107,7 @@ class Derivation {
   int decimals_;
   Carry carry_;
   std::vector<Step> steps_;
+  std::map<std::string, size_t> step_index_;  // id → position in steps_
   std::map<std::string, Quantity> quantities_;
   std::map<std::string, Value> bound_;
   Mistake mistake_ = Mistake::None;

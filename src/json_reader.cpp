@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <set>
 
 #include "error.h"
 #include "suggest.h"
@@ -42,6 +43,19 @@ std::string bare_parse_message(const std::string& what) {
 
 struct TooDeep {};
 
+struct DuplicateKey {
+  std::string pointer, key;
+};
+
+// Where the parser is, for naming a repeated key: each open object with its keys so far,
+// each open array with the index of the element being read.
+struct OpenValue {
+  bool object;
+  std::set<std::string> keys;
+  std::string key;
+  size_t index = 0;
+};
+
 }  // namespace
 
 json parse_json_text(const std::string& text, const std::string& file) {
@@ -50,15 +64,40 @@ json parse_json_text(const std::string& text, const std::string& file) {
   }
   // The parser itself is not recursive, but bound the depth so that no later walk can be
   // driven into deep recursion by a hostile file.
-  json::parser_callback_t limit = [](int depth, json::parse_event_t event, json&) {
-    if (depth > kMaxJsonDepth &&
-        (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
-      throw TooDeep{};
+  // A key given twice in one object is refused: otherwise the last one silently wins.
+  std::vector<OpenValue> open;
+  json::parser_callback_t limit = [&open](int depth, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    if (depth > kMaxJsonDepth && (event == E::object_start || event == E::array_start)) throw TooDeep{};
+    auto element_done = [&open] {
+      if (!open.empty() && !open.back().object) ++open.back().index;
+    };
+    switch (event) {
+      case E::object_start: open.push_back({true, {}, "", 0}); break;
+      case E::array_start: open.push_back({false, {}, "", 0}); break;
+      case E::key: {
+        OpenValue& o = open.back();
+        o.key = parsed.get<std::string>();
+        if (!o.keys.insert(o.key).second) {
+          std::string pointer;
+          for (const auto& v : open) pointer += "/" + (v.object ? pointer_token(v.key) : std::to_string(v.index));
+          throw DuplicateKey{pointer, o.key};
+        }
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        open.pop_back();
+        element_done();
+        break;
+      case E::value: element_done(); break;
     }
     return true;
   };
   try {
     return json::parse(text, limit);
+  } catch (const DuplicateKey& d) {
+    throw InputError(file, d.pointer, fmt::format("the key \"{}\" is given twice", d.key));
   } catch (const TooDeep&) {
     throw InputError(file, "", fmt::format("JSON nested deeper than {} levels", kMaxJsonDepth));
   } catch (const json::parse_error& e) {

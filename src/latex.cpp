@@ -38,6 +38,8 @@ std::string latex_escape_text(const std::string& text) {
       continue;
     }
     if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') continue;  // TeX rejects control characters
+    // A plain " prints as itself under T1, which every frame loads (and KaTeX, which renders
+    // names in Markdown math, knows no \textquotedbl).
     switch (c) {
       case '#': case '$': case '%': case '&': case '_': case '{': case '}':
         out += '\\';
@@ -49,7 +51,6 @@ std::string latex_escape_text(const std::string& text) {
       case '<': out += "\\textless{}"; break;
       case '>': out += "\\textgreater{}"; break;
       case '|': out += "\\textbar{}"; break;
-      case '"': out += "\\textquotedbl{}"; break;
       default: out += c;
     }
   }
@@ -74,10 +75,18 @@ std::string latex_name(const std::string& name) {
 std::string markdown_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (std::string_view("\\`*_[]<>$|#").find(c) != std::string_view::npos) out += '\\';
+    if (std::string_view("\\`*_[]<>$|#~&").find(c) != std::string_view::npos) out += '\\';
     out += c;
   }
   return out;
+}
+
+std::string markdown_escape_line(const std::string& text, size_t max_length) {
+  std::string line = text.size() > max_length ? text.substr(0, max_length) + "…" : text;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return markdown_escape(line);
 }
 
 }  // namespace shadestep

@@ -45,7 +45,23 @@ double round_to(double x, int decimals) {
 
 std::string format_given(double x) {
   if (x == 0) return "0";  // never "-0"
-  return fmt::format("{}", x);
+  const std::string shortest = fmt::format("{}", x);
+  const size_t e = shortest.find('e');
+  if (e == std::string::npos) return shortest;
+  // fmt writes small numbers as 1e-05; a problem sheet writes 0.00001. Move the point.
+  const bool negative = shortest[0] == '-';
+  std::string digits = shortest.substr(negative ? 1 : 0, e - (negative ? 1 : 0));
+  const int exponent = std::atoi(shortest.c_str() + e + 1);
+  const size_t point = digits.find('.');
+  int integer_digits = static_cast<int>(point == std::string::npos ? digits.size() : point);
+  if (point != std::string::npos) digits.erase(point, 1);
+  integer_digits += exponent;
+  std::string out;
+  if (integer_digits <= 0) out = "0." + std::string(static_cast<size_t>(-integer_digits), '0') + digits;
+  else if (integer_digits >= static_cast<int>(digits.size()))
+    out = digits + std::string(static_cast<size_t>(integer_digits) - digits.size(), '0');
+  else out = digits.substr(0, static_cast<size_t>(integer_digits)) + "." + digits.substr(static_cast<size_t>(integer_digits));
+  return negative ? "-" + out : out;
 }
 
 }  // namespace shadestep

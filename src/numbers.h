@@ -13,7 +13,8 @@ std::string format_fixed(double x, int decimals);
 // The value of format_fixed(x, decimals): what a person who writes the rounded number carries.
 double round_to(double x, int decimals);
 
-// A given number as the problem wrote it: the shortest decimal that reads back as x.
+// A given number as the problem wrote it: the shortest decimal that reads back as x,
+// in fixed notation (0.00001, never 1e-05).
 std::string format_given(double x);
 
 }  // namespace shadestep

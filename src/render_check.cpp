@@ -44,7 +44,7 @@ std::string md(const std::string& rich) {
 
 std::string words(const Marker& marker, const Verdict& v) {
   const Step* step = marker.key().find_step(v.id);
-  if (!step) return "`" + markdown_escape(v.id) + "`";  // an unknown id, as written
+  if (!step) return markdown_escape_line(v.id, 64);  // an unknown id, as written
   return markdown_escape(step_words(v.id)) + ", $" + step->symbol + "$";
 }
 
@@ -64,9 +64,9 @@ std::string score_text(double x) { return fmt::format("{}", std::round(x * 1000)
 std::string check_markdown(const Marker& marker, const Report& report) {
   const Derivation& key = marker.key();
   const int base = key.decimals();
-  std::string out = "# Marking: " + markdown_escape(key.title) + "\n\n";
-  out += "Answers of **" + markdown_escape(report.name()) + "**" +
-         (report.student.empty() ? "" : " (" + markdown_escape(report.file) + ")") +
+  std::string out = "# Marking: " + markdown_escape_line(key.title) + "\n\n";
+  out += "Answers of **" + markdown_escape_line(report.name()) + "**" +
+         (report.student.empty() ? "" : " (" + markdown_escape_line(report.file) + ")") +
          ": **" + score_text(report.score) + " out of " + score_text(report.max) + "**. Tolerance `" +
          marker.rules().tolerance.spec() + "`: " + marker.rules().tolerance.describe() + ".\n\n";
   out += "| Step | Given | Key | Accepted | Verdict |\n|---|---|---|---|---|\n";

@@ -46,7 +46,8 @@ std::vector<std::string> Problem::edge_vertices() const {
 namespace {
 
 constexpr size_t kMaxNameLength = 32;
-constexpr size_t kMaxItems = 1000;  // faces, vertices, lights: far beyond any exercise
+constexpr size_t kMaxItems = 1000;  // faces, vertices: far beyond any exercise
+constexpr size_t kMaxLights = 16;   // each light adds steps at every lit point
 
 std::string read_name(const JsonReader& r) {
   const std::string s = r.at("name").string();
@@ -158,7 +159,11 @@ Problem parse_problem(const json& document, const std::string& file) {
     vertex_names.push_back(v.name);
   }
 
-  for (const auto& lr : items(root.at("lights"), 1, "an array of at least one light")) {
+  const JsonReader lights = root.at("lights");
+  if (lights.value().is_array() && lights.value().size() > kMaxLights) {
+    lights.fail(fmt::format("more than {} lights; an exercise needs a few", kMaxLights));
+  }
+  for (const auto& lr : items(lights, 1, "an array of at least one light")) {
     lr.require_object({"direction", "intensity"});
     p.lights.push_back({lr.at("direction").nonzero_vec3(),
                         lr.at("intensity").number_at_least(0, "a number ≥ 0"), lr.pointer()});

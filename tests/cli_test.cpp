@@ -150,3 +150,55 @@ TEST_CASE("solve --template replaces the Markdown frame", "[cli]") {
   CHECK(bad.status == 2);
   CHECK(bad.err.rfind(tmpl + ": invalid template: ", 0) == 0);
 }
+
+TEST_CASE("a template's {{name}} inserts the value as it is, already escaped for its format", "[cli]") {
+  TempDir dir;
+  const std::string tmpl = dir.file("frame.mustache");
+  write(tmpl, "{{title}}|<<title>>\n");  // no delimiter change: <<title>> is plain text
+  const CliResult r = run({"solve", kRogers, "--template", tmpl});
+  CHECK(r.status == 0);
+  CHECK(r.out == "Rogers' four-plane surface|<<title>>\n");
+}
+
+TEST_CASE("a template with a partial is refused, whatever its delimiters", "[cli]") {
+  TempDir dir;
+  const std::string tmpl = dir.file("frame.mustache");
+  write(tmpl, "{{title}}{{> header}}\n");
+  const CliResult plain = run({"solve", kRogers, "--template", tmpl});
+  CHECK(plain.status == 2);
+  CHECK(plain.err == tmpl + ": invalid template: partials such as {{> header}} are not supported\n");
+  write(tmpl, "{{=<< >>=}}<<title>><<>sections>>\n");
+  const CliResult latex = run({"solve", kRogers, "--format", "tex", "--template", tmpl});
+  CHECK(latex.status == 2);
+  CHECK(latex.err == tmpl + ": invalid template: partials such as <<>sections>> are not supported\n");
+}
+
+TEST_CASE("solve --figures writes the figures only when the document is written", "[cli]") {
+  TempDir dir;
+  const std::string figures = dir.file("figs");
+  const CliResult failed = run({"solve", kRogers, "--figures", figures, "-o", "/nonexistent-folder/x.md"});
+  CHECK(failed.status == 2);
+  CHECK_FALSE(fs::exists(figures));
+  const CliResult ok = run({"solve", kRogers, "--figures", figures, "-o", dir.file("x.md")});
+  CHECK(ok.status == 0);
+  CHECK(fs::exists(figures + "/rogers-surface.svg"));
+  CHECK(read(dir.file("x.md")).find("](figs/rogers-surface.svg)") != std::string::npos);
+}
+
+TEST_CASE("solve --figures is refused for LaTeX, which draws its figures in TikZ", "[cli]") {
+  TempDir dir;
+  const CliResult r = run({"solve", kRogers, "--format", "tex", "--figures", dir.file("figs")});
+  CHECK(r.status == 2);
+  CHECK(r.err == dir.file("figs") + ": --figures is for Markdown; LaTeX draws each figure in TikZ inside the document\n");
+}
+
+TEST_CASE("a student's name or a stray id cannot break the lines of the Markdown report", "[cli][check]") {
+  TempDir dir;
+  const std::string answers = dir.file("a.json");
+  write(answers, R"({"student": "s1\n# Heading | cell", "answers": {"flat": 3.86, "x\n| injected |": 1}})");
+  const CliResult r = run({"check", kRogers, answers});
+  CHECK(r.status == 1);  // gouraud and phong are missing
+  CHECK(r.out.find("\n# Heading") == std::string::npos);
+  CHECK(r.out.find("\n| injected") == std::string::npos);
+  CHECK(r.out.find("**s1 \\# Heading \\| cell**") != std::string::npos);
+}

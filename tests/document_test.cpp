@@ -66,7 +66,7 @@ TEST_CASE("Several problems make one numbered set with a title block", "[documen
   const DocumentOptions o{Part::Both, std::nullopt, std::string("CS 101"), std::string("Week 3")};
   const std::string md = render_markdown(set, o);
   CHECK(md.rfind("# Problems and solutions\n\nCS 101\n\nWeek 3\n\n## Problem 1: First\n", 0) == 0);
-  CHECK(md.find("## Problem 2: Second & last\n") != std::string::npos);
+  CHECK(md.find("## Problem 2: Second \\& last\n") != std::string::npos);
   CHECK(md.find("### Given") != std::string::npos);
   const std::string tex = render_latex(set, o, false);
   CHECK(tex.find("\\section*{Problem 1: First}") != std::string::npos);

@@ -50,3 +50,10 @@ TEST_CASE("format_given prints given data as written", "[numbers]") {
   CHECK(format_given(-36.5) == "-36.5");
   CHECK(format_given(-0.0) == "0");
 }
+
+TEST_CASE("format_given never uses exponent notation", "[numbers]") {
+  CHECK(format_given(0.00001) == "0.00001");
+  CHECK(format_given(-1.5e-7) == "-0.00000015");
+  CHECK(format_given(1e9) == "1000000000");
+  CHECK(format_given(0.0001) == "0.0001");
+}

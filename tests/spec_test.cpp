@@ -172,6 +172,12 @@ TEST_CASE("numbers too large for an exercise are rejected", "[spec][errors]") {
   CHECK(parse_error(j) == "t.json: /ambient: 1e+300 is out of range (at most 1e9 in size)");
 }
 
+TEST_CASE("more than 16 lights are refused", "[spec][errors]") {
+  json j = simple_problem();
+  for (int k = 0; k < 16; ++k) j["lights"].push_back(j["lights"][0]);
+  CHECK(parse_error(j) == "t.json: /lights: more than 16 lights; an exercise needs a few");
+}
+
 TEST_CASE("normals that cancel at a vertex are rejected", "[spec][errors]") {
   json j = simple_problem();
   j["faces"].push_back({{"name", "2"}, {"normal", {0, 0, -1}}});
@@ -205,4 +211,20 @@ TEST_CASE("JSON that is not a problem is rejected with where it went wrong", "[s
   CHECK(text_error("{\"ambient\": 1e999}") == "t.json: invalid JSON: a number is too large to represent");
   CHECK(text_error(std::string(100000, '[') + std::string(100000, ']')) == "t.json: JSON nested deeper than 64 levels");
   CHECK(text_error("\xff\xfe") == "t.json: line 1, column 1: invalid JSON: value - invalid literal; last read: '\\xFF'");
+}
+
+TEST_CASE("a key given twice in one object is refused where it stands", "[spec][errors]") {
+  auto error = [](const std::string& text) {
+    try {
+      parse_json_text(text, "t.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(error(R"({"title": "a", "title": "b"})") == "t.json: /title: the key \"title\" is given twice");
+  CHECK(error(R"({"faces": [{"name": "1"}, {"name": "2", "normal": [0, 0, 1], "name": "3"}]})") ==
+        "t.json: /faces/1/name: the key \"name\" is given twice");
+  CHECK(error(R"({"a": [[1, 2], {"x": 1}], "b": {"c": {"d": 1, "d": 2}}})") == "t.json: /b/c/d: the key \"d\" is given twice");
+  CHECK(error(R"({"a": {"k": 1}, "b": {"k": 1}})").empty());  // the same key in two objects is fine
 }
