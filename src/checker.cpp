@@ -23,14 +23,6 @@ std::vector<std::string> step_ids(const Derivation& d) {
   return ids;
 }
 
-std::string and_list(const std::vector<std::string>& items) {
-  std::string s;
-  for (size_t i = 0; i < items.size(); ++i) {
-    s += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
-  }
-  return s;
-}
-
 // "$I_{Q} = 4.49$": a step's symbol and a value as the derivation prints it.
 std::string equals(const Derivation& d, const std::string& id, const Value& v) {
   return math(d.quantity(id).symbol + " = " + d.display(v));

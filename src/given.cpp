@@ -23,12 +23,6 @@ std::string point_latex(const Vec3& v) {
   return fmt::format("({}, {}, {})", format_given(v.x), format_given(v.y), format_given(v.z));
 }
 
-std::string names_list(const std::vector<std::string>& names) {
-  std::string s;
-  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return s;
-}
-
 }  // namespace
 
 std::string plane_latex(const Vec3& normal, double d) {
@@ -83,7 +77,7 @@ std::vector<std::string> describe_given(const Problem& p) {
     } else {
       out.push_back(v.faces.size() == 1
                         ? fmt::format("Vertex {} belongs to polygon {} only.", v.name, v.faces[0])
-                        : fmt::format("Polygons {} meet at vertex {}.", names_list(v.faces), v.name));
+                        : fmt::format("Polygons {} meet at vertex {}.", and_list(v.faces), v.name));
     }
   }
   for (size_t k = 0; k < p.lights.size(); ++k) {
@@ -133,7 +127,7 @@ std::string compose_statement(const Problem& p) {
        ", and likewise along the other edge and the scan line.";
   std::vector<std::string> names;
   for (Technique t : p.techniques) names.push_back(t == Technique::Flat ? "flat" : t == Technique::Gouraud ? "Gouraud" : "Phong");
-  s += fmt::format(" Calculate the intensity at {} by {} shading, to {} decimal place{}.", p.point.name, names_list(names),
+  s += fmt::format(" Calculate the intensity at {} by {} shading, to {} decimal place{}.", p.point.name, and_list(names),
                    p.decimals, p.decimals == 1 ? "" : "s");
   return s;
 }

@@ -87,6 +87,9 @@ std::string typeset_pdf(const std::string& latex, const std::string& output) {
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  // TeX looks for packages in its working folder first: run it in the private folder, so
+  // that no stray amsmath.sty where the lecturer happens to be can be loaded.
+  posix_spawn_file_actions_addchdir_np(&actions, folder.path().c_str());
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, "pdflatex", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

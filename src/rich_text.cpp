@@ -28,4 +28,10 @@ std::string rich_to_plain(const std::string& rich) {
                      [](const std::string& m) { return "$" + m + "$"; });
 }
 
+std::string and_list(const std::vector<std::string>& items) {
+  std::string s;
+  for (size_t i = 0; i < items.size(); ++i) s += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return s;
+}
+
 }  // namespace shadestep

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace shadestep {
 
@@ -14,6 +15,9 @@ std::string math(const std::string& latex);
 // Writes rich text: each text run through escape_text, each math span through wrap_math.
 std::string render_rich(const std::string& rich, const std::function<std::string(const std::string&)>& escape_text,
                         const std::function<std::string(const std::string&)>& wrap_math);
+
+// "a", "a and b", "a, b and c": items listed in a sentence.
+std::string and_list(const std::vector<std::string>& items);
 
 // The sentence with math spans as $…$ and text as it is: for JSON and plain reading.
 std::string rich_to_plain(const std::string& rich);

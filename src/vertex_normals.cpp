@@ -4,6 +4,7 @@
 
 #include "error.h"
 #include "quantities.h"
+#include "rich_text.h"
 
 namespace shadestep {
 
@@ -24,14 +25,6 @@ std::string unit_face_normal(Derivation& d, const Problem& p, const std::string&
   return id;
 }
 
-static std::string list_names(const std::vector<std::string>& names) {
-  std::string s;
-  for (size_t i = 0; i < names.size(); ++i) {
-    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  }
-  return s;
-}
-
 std::string vertex_normal(Derivation& d, const Problem& p, const std::string& technique, const Vertex& v) {
   const std::string N = technique + ".N_" + v.name, Nhat = technique + ".Nhat_" + v.name;
   const std::string symbol = named_symbol("N", v.name);
@@ -47,7 +40,7 @@ std::string vertex_normal(Derivation& d, const Problem& p, const std::string& te
         terms.push_back(ref(q::normal(face)));
       }
     }
-    const std::string polygons = v.faces.size() == 1 ? "polygon " + v.faces[0] : "polygons " + list_names(v.faces);
+    const std::string polygons = v.faces.size() == 1 ? "polygon " + v.faces[0] : "polygons " + and_list(v.faces);
     const std::string what = p.vertex_normals == VertexNormals::UnitSum ? "unit normals" : "normals";
     d.add_step(N, technique,
                v.faces.size() == 1

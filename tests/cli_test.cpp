@@ -202,3 +202,15 @@ TEST_CASE("a student's name or a stray id cannot break the lines of the Markdown
   CHECK(r.out.find("\n| injected") == std::string::npos);
   CHECK(r.out.find("**s1 \\# Heading \\| cell**") != std::string::npos);
 }
+
+TEST_CASE("pdflatex does not load packages from the folder shadestep is run in", "[cli][pdf]") {
+  TempDir dir;
+  write(dir.file("amsmath.sty"), "\\errmessage{a stray amsmath.sty was loaded}\n");
+  const fs::path before = fs::current_path();
+  fs::current_path(dir.path);
+  const CliResult r = run({"solve", kRogers, "-o", "rogers.pdf"});
+  fs::current_path(before);
+  CHECK(r.err == "");
+  CHECK(r.status == 0);
+  CHECK(fs::file_size(dir.file("rogers.pdf")) > 1000);
+}
