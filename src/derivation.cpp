@@ -103,6 +103,15 @@ IntervalValue Derivation::evaluate_interval(const Step& step,
   return evaluate<Interval>(*step.formula, lookup);
 }
 
+const Step& Derivation::add_unit_step(std::string id, std::string technique, std::string title, std::string symbol,
+                                      const std::string& of, Mistake forgotten) {
+  const bool forget = forgotten != Mistake::None && makes(forgotten);
+  add_step(std::move(id), std::move(technique), std::move(title), std::move(symbol),
+           forget ? ref(of) : div(ref(of), length(ref(of))));
+  if (forget) mark_mistaken();
+  return steps_.back();
+}
+
 void Derivation::remark(std::string sentence) { steps_.back().remarks.push_back(std::move(sentence)); }
 
 const Step* Derivation::find_step(const std::string& id) const {

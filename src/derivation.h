@@ -64,6 +64,11 @@ class Derivation {
   const Step& add_step(std::string id, std::string technique, std::string title,
                        std::string symbol, ExprPtr formula, bool symbol_compound = false);
 
+  // Adds the step id = of/|of|, the unit vector along the quantity `of`. When the
+  // derivation makes the mistake `forgotten`, the step is `of` itself, marked mistaken.
+  const Step& add_unit_step(std::string id, std::string technique, std::string title, std::string symbol,
+                            const std::string& of, Mistake forgotten = Mistake::None);
+
   // Adds a sentence to the step just added.
   void remark(std::string sentence);
 

@@ -13,12 +13,10 @@ double shade_flat(Derivation& d, const Problem& p) {
   const std::string& P = p.point.name;
   const Face& face = p.face(p.point.face);
   const std::string N = quantities::normal(face.name), Nhat = "flat.N_" + P;
-  d.add_step(Nhat, "flat",
-             fmt::format("{} lies in polygon {}, so flat shading uses the unit normal of polygon {} "
-                         "for every point of it.", P, face.name, face.name),
-             named_symbol("\\hat{N}", face.name),
-             d.makes(Mistake::UnnormalizedNormal) ? ref(N) : div(ref(N), length(ref(N))));
-  if (d.makes(Mistake::UnnormalizedNormal)) d.mark_mistaken();
+  d.add_unit_step(Nhat, "flat",
+                  fmt::format("{} lies in polygon {}, so flat shading uses the unit normal of polygon {} "
+                              "for every point of it.", P, face.name, face.name),
+                  named_symbol("\\hat{N}", face.name), N, Mistake::UnnormalizedNormal);
   const LitPoint at{"flat", P, Nhat, named_symbol("\\hat{N}", face.name), "on polygon " + face.name};
   const std::string I = illuminate(d, p, at,
       fmt::format("The illumination model gives the intensity of polygon {}; flat shading paints "

@@ -39,12 +39,10 @@ double shade_phong(Derivation& d, const Problem& p) {
   }
   // An average of unit vectors is shorter than a unit vector whenever they differ: used as
   // it is, it would scale down N·L and R, and so darken the point.
-  d.add_step(Nhat, "phong",
-             "An average of unit vectors is shorter than a unit vector, so the interpolated normal is "
-             "normalised again before the illumination model uses it.",
-             named_symbol("\\hat{N}", P),
-             d.makes(Mistake::NoRenormalize) ? ref(N) : div(ref(N), length(ref(N))));
-  if (d.makes(Mistake::NoRenormalize)) d.mark_mistaken();
+  d.add_unit_step(Nhat, "phong",
+                  "An average of unit vectors is shorter than a unit vector, so the interpolated normal is "
+                  "normalised again before the illumination model uses it.",
+                  named_symbol("\\hat{N}", P), N, Mistake::NoRenormalize);
 
   const std::string title = fmt::format("The illumination model, applied at {} itself, gives its intensity.", P);
   const std::string gouraud_I = "gouraud.I_" + P;

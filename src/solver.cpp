@@ -76,16 +76,14 @@ void derive_given(Derivation& d, const Problem& p) {
 
   for (size_t k = 0; k < p.lights.size(); ++k) {
     const std::string L = q::L(p, k);
-    d.add_step(q::Lhat(p, k), "given",
+    d.add_unit_step(q::Lhat(p, k), "given",
                p.lights.size() > 1
                    ? fmt::format("The unit vector towards light {}: its direction divided by its length.", k + 1)
                    : "The unit vector towards the light: its direction divided by its length.",
-               q::Lhat_symbol(p, k), div(ref(L), length(ref(L))));
+               q::Lhat_symbol(p, k), L);
   }
-  const bool unnormalized_view = d.makes(Mistake::UnnormalizedView);
-  d.add_step(q::Vhat, "given", "The unit vector towards the eye, likewise.", "\\hat{V}",
-             unnormalized_view ? ref(q::V) : div(ref(q::V), length(ref(q::V))));
-  if (unnormalized_view) d.mark_mistaken();
+  d.add_unit_step(q::Vhat, "given", "The unit vector towards the eye, likewise.", "\\hat{V}", q::V,
+                  Mistake::UnnormalizedView);
 
   if (d.makes(Mistake::HalfwayVector)) {
     // Blinn's halfway vector, which a student who mixes up the models uses in place of R.

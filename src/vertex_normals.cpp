@@ -20,7 +20,7 @@ std::string unit_face_normal(Derivation& d, const Problem& p, const std::string&
   const std::string id = technique + ".Nhat_" + f.name;
   if (!d.has(id)) {
     const std::string N = q::normal(f.name);
-    d.add_step(id, technique, title, named_symbol("\\hat{N}", f.name), div(ref(N), length(ref(N))));
+    d.add_unit_step(id, technique, title, named_symbol("\\hat{N}", f.name), N);
   }
   return id;
 }
@@ -52,10 +52,8 @@ std::string vertex_normal(Derivation& d, const Problem& p, const std::string& te
   if (length(d.carried(N).v) < 1e-9) {
     throw InputError(p.file, v.pointer, fmt::format("the normals at vertex {} add up to zero length", v.name));
   }
-  const bool unnormalized = d.makes(Mistake::UnnormalizedNormal);
-  d.add_step(Nhat, technique, fmt::format("Divided by its length, it gives the unit normal at {}.", v.name),
-             named_symbol("\\hat{N}", v.name), unnormalized ? ref(N) : div(ref(N), length(ref(N))));
-  if (unnormalized) d.mark_mistaken();
+  d.add_unit_step(Nhat, technique, fmt::format("Divided by its length, it gives the unit normal at {}.", v.name),
+                  named_symbol("\\hat{N}", v.name), N, Mistake::UnnormalizedNormal);
   return Nhat;
 }
 
