@@ -1,7 +1,5 @@
 #include "commentary.h"
 
-#include <stdexcept>
-
 namespace shadestep {
 
 std::string technique_heading(Technique t) {
@@ -54,11 +52,5 @@ std::string technique_drawback(Technique t) {
   return "";
 }
 
-Technique technique_from_name(const std::string& name) {
-  if (name == "flat") return Technique::Flat;
-  if (name == "gouraud") return Technique::Gouraud;
-  if (name == "phong") return Technique::Phong;
-  throw std::logic_error("no technique " + name);
-}
 
 }  // namespace shadestep

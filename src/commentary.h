@@ -11,6 +11,5 @@ std::string technique_heading(Technique t);  // "Gouraud shading"
 std::string technique_phrase(Technique t);   // inside a sentence: "flat shading", "Gouraud shading"
 std::string technique_intro(Technique t);    // one or two sentences on the method
 std::string technique_drawback(Technique t); // the notes' remark on its weakness
-Technique technique_from_name(const std::string& name);
 
 }  // namespace shadestep

@@ -39,7 +39,7 @@ struct Step {
   // symbolic and substituted split into their top-level terms (see render_terms).
   std::vector<std::string> symbolic_terms, substituted_terms;
 
-  // Built with the derivation's mistake on purpose (see Derivation::mistake).
+  // Built with the derivation's mistake on purpose (see Derivation::makes).
   bool mistaken = false;
 };
 
@@ -74,7 +74,6 @@ class Derivation {
 
   // The mistake this derivation makes on purpose (None for the key): the techniques build
   // the affected formulas the way a student who makes it would, and mark those steps.
-  Mistake mistake() const { return mistake_; }
   void set_mistake(Mistake m) { mistake_ = m; }
   bool makes(Mistake m) const { return mistake_ == m; }
   // Marks the step just added as the one built with the mistake.

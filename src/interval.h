@@ -15,7 +15,6 @@ struct Interval {
   Interval(double v) : lo(v), hi(v) {}  // NOLINT: a number is the interval holding just it
   Interval(double l, double h) : lo(l), hi(h) {}
 
-  double mid() const { return 0.5 * (lo + hi); }
   bool contains(double v) const { return lo <= v && v <= hi; }
   bool contains_zero() const { return lo <= 0 && 0 <= hi; }
 };
