@@ -73,6 +73,7 @@ RefText Derivation::ref_text(QuantityId id) const {
     case ValueKind::Vector:
       for (int i = 0; i < 3; ++i) t.components.push_back(shown(v[i]));
       t.number = vector_latex(t.components, q.given);
+      t.number_vector = v[0] != 0 || v[1] != 0 || v[2] != 0;  // the zero vector prints as one symbol, 0
       break;
     case ValueKind::Colour:
       t.number = "(" + shown(v[0]) + ", " + shown(v[1]) + ", " + shown(v[2]) + ")";
@@ -137,7 +138,8 @@ QuantityId DerivationBuilder::step(StepId id, std::string title, std::string sym
   const Value value = evaluate<double>(d_.pool_, formula, [&qs](QuantityId r) { return qs[r].carried; });
   const QuantityId q = add_quantity(std::move(id), std::move(symbol), symbol_compound, false, value);
   d_.step_of_[q] = static_cast<int>(d_.steps_.size());
-  d_.steps_.push_back(Step{q, std::move(title), formula, {}, mistaken});
+  d_.steps_.push_back(Step{q, std::move(title), formula, std::move(early_remarks_), mistaken});
+  early_remarks_.clear();
   return q;
 }
 

@@ -106,8 +106,10 @@ class DerivationBuilder {
   QuantityId given(StepId id, std::string symbol, Value value);
   // Evaluates formula over the carried values of what it reads, and appends the step.
   QuantityId step(StepId id, std::string title, std::string symbol, ExprId formula, bool symbol_compound = false);
-  // Adds a sentence to the step just added.
-  void remark(std::string sentence) { d_.steps_.back().remarks.push_back(std::move(sentence)); }
+  // Adds a sentence to the step just added, or, before any step, to the first one.
+  void remark(std::string sentence) {
+    (d_.steps_.empty() ? early_remarks_ : d_.steps_.back().remarks).push_back(std::move(sentence));
+  }
   // Records the final intensity of a technique.
   void result(Technique t, QuantityId q) { d_.results_.emplace_back(t, q); }
 
@@ -125,6 +127,7 @@ class DerivationBuilder {
   Derivation d_;
   const std::map<std::string, Value>* bound_ = nullptr;
   Rewrite rewrite_ = nullptr;
+  std::vector<std::string> early_remarks_;
 };
 
 // What a person writes down for an equation: symbol = symbolic = substituted = result,
