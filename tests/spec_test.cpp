@@ -69,7 +69,8 @@ TEST_CASE("an unknown key fails with a did-you-mean", "[spec][errors]") {
 TEST_CASE("a missing required key is named", "[spec][errors]") {
   json j = simple_problem();
   j.erase("viewer");
-  CHECK(parse_error(j) == "t.json: missing required key \"viewer\"");
+  CHECK(parse_error(j) ==
+        "t.json: missing required key \"viewer\" (the direction of the eye) or \"eye\" (its position)");
   json m = simple_problem();
   m["material"].erase("n");
   CHECK(parse_error(m) == "t.json: /material: missing required key \"n\"");

@@ -13,13 +13,23 @@
 namespace shadestep {
 
 struct Givens {
-  std::vector<QuantityId> Lhat, Il;  // per light: the unit vector towards it, its intensity
-  QuantityId Vhat = 0;               // the unit vector towards the eye (when there is a specular term)
+  std::vector<QuantityId> Lhat, Il;  // per light: the unit vector towards it (0 for a point light), its intensity
+  std::vector<QuantityId> light_position;  // per light: where a point light is (0 for a light at infinity)
+  QuantityId Vhat = 0;               // the unit vector towards the eye at infinity (with a specular term)
+  QuantityId eye = 0;                // or the eye's position
   QuantityId Ia = 0, ka = 0, kd = 0, ks = 0, n = 0, d = 0, K = 0;
+  QuantityId a0 = 0, a1 = 0, a2 = 0; // attenuation by the distance to a point light, when given
+  std::map<std::string, QuantityId> position;  // a vertex's position, where the problem needs positions
   QuantityId u = 0, w = 0, t = 0;    // AQ/AB, BR/BC, QP/QR, as the notes name them
   std::map<std::string, QuantityId> normal;  // a face's normal (given or by Newell) or a vertex's given normal
   bool specular = true;              // a specular term, not zero in every channel
   bool blinn = false;                // the specular term by Blinn's halfway vector
+
+  // The position of vertex `name`, or 0 when the problem needs none.
+  QuantityId position_of(const std::string& name) const {
+    const auto it = position.find(name);
+    return it == position.end() ? 0 : it->second;
+  }
 };
 
 namespace quantities {
@@ -32,6 +42,13 @@ inline std::string subscript(const std::string& base, const std::string& sub) {
   return sub.empty() ? base : base + "_{" + sub + "}";
 }
 inline std::string Lhat_symbol(const Problem& p, size_t k) { return subscript("\\hat{L}", light_index(p, k)); }
+// Where a point is, a point light is and the eye is: p_A, p_light, p_eye.
+inline std::string position_symbol(const std::string& latex_point) { return "\\mathbf{p}_{" + latex_point + "}"; }
+inline std::string light_position_symbol(const Problem& p, size_t k) {
+  const std::string li = light_index(p, k);
+  return position_symbol(li.empty() ? "\\mathrm{light}" : "\\mathrm{light}," + li);
+}
+inline const char* eye_position_symbol() { return "\\mathbf{p}_{\\mathrm{eye}}"; }
 
 }  // namespace quantities
 

@@ -11,7 +11,9 @@ namespace shadestep {
 QuantityId shade_gouraud(DerivationBuilder& b, const Problem& p, const Givens& g) {
   for (const auto& name : p.edge_vertices()) {
     const QuantityId Nhat = vertex_normal(b, p, g, Technique::Gouraud, p.vertex(name));
-    illuminate(b, p, g, {Technique::Gouraud, Place::Vertex, name, Nhat, named_symbol("\\hat{N}", name), "at vertex " + name},
+    illuminate(b, p, g,
+               {Technique::Gouraud, Place::Vertex, name, Nhat, named_symbol("\\hat{N}", name), "at vertex " + name,
+                g.position_of(name)},
                fmt::format("The illumination model gives the intensity at vertex {}.", name));
   }
   const EdgePoint &Q = p.point.edges[0], &R = p.point.edges[1];

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "problem/error.h"
 #include "text/numbers.h"
 #include "text/rich_text.h"
 
@@ -42,6 +43,14 @@ void explain_clamps(DerivationBuilder& b, const Givens& g, QuantityId q, const s
   }
 }
 
+// A vector from the point to a light or the eye that is not a vector: the two are in one place.
+void require_apart(DerivationBuilder& b, const Problem& p, QuantityId v, const std::string& pointer,
+                   const std::string& what, const std::string& where) {
+  if (length(b.carried(v).vec()) < 1e-9) {
+    throw InputError(p.file, pointer, fmt::format("{} is {}, so it has no direction from there", what, where));
+  }
+}
+
 }  // namespace
 
 QuantityId illuminate(DerivationBuilder& b, const Problem& p, const Givens& g, const LitPoint& at,
@@ -62,12 +71,40 @@ QuantityId illuminate(DerivationBuilder& b, const Problem& p, const Givens& g, c
       p.components ? term_step(Kind::Ambient, 0, "amb", "ambient part of the intensity", ambient) : ambient,
       Role::Ambient)};
 
+  // Where the eye is: a direction for the whole problem, or a position, seen from this point.
+  QuantityId Vhat = g.Vhat;
+  std::string Vsym = "\\hat{V}";
+  if (g.specular && g.eye) {
+    const QuantityId V = b.step(id(Kind::V, 0),
+                                fmt::format("The vector {} towards the eye: the eye's position less the point's.", at.where),
+                                q::subscript("V", point), e.sub(e.ref(g.eye), e.ref(at.position)));
+    require_apart(b, p, V, "/eye", "the eye", "at " + at.label + " itself");
+    Vsym = q::subscript("\\hat{V}", point);
+    Vhat = b.step(id(Kind::Vhat, 0), "The unit vector towards the eye: that vector divided by its length.", Vsym,
+                  e.unit(e.ref(V)));
+  }
+
   for (size_t k = 0; k < p.lights.size(); ++k) {
     const int light = light_number(p.lights.size(), k);
     const std::string li = q::light_index(p, k), words = light_words(light);
-    const QuantityId L = g.Lhat[k];
-    const std::string Lsym = q::Lhat_symbol(p, k);
     const std::string sub = point + (li.empty() ? "" : "," + li);
+    QuantityId L = g.Lhat[k];
+    std::string Lsym = q::Lhat_symbol(p, k);
+    QuantityId distance = 0;
+    if (!p.lights[k].at_infinity()) {
+      // A point light: its direction and distance differ from point to point.
+      const QuantityId Lvec = b.step(
+          id(Kind::L, light),
+          fmt::format("The vector {} towards {}: the light's position less the point's.", at.where, words),
+          q::subscript("L", sub), e.sub(e.ref(g.light_position[k]), e.ref(at.position)));
+      require_apart(b, p, Lvec, p.lights[k].pointer + "/position", words, "at " + at.label + " itself");
+      distance = b.step(id(Kind::Dist, light), fmt::format("The distance from {} to {}: the length of that vector.",
+                                                            at.label, words),
+                        q::subscript("d", sub), e.length(e.ref(Lvec)));
+      Lsym = q::subscript("\\hat{L}", sub);
+      L = b.step(id(Kind::Lhat, light), fmt::format("The unit vector towards {}: that vector divided by the distance.", words),
+                 Lsym, e.div(e.ref(Lvec), e.ref(distance)));
+    }
 
     const QuantityId NdotL = b.step(
         id(Kind::NdotL, light),
@@ -82,7 +119,7 @@ QuantityId illuminate(DerivationBuilder& b, const Problem& p, const Givens& g, c
       ExprId cosine;
       if (g.blinn) {
         // Blinn: Ĥ = (L̂ + V̂)/|L̂ + V̂|, halfway between the light and the eye, and N̂·Ĥ.
-        const ExprId halfway = e.unit(e.add({e.ref(L), e.ref(g.Vhat)}));
+        const ExprId halfway = e.unit(e.add({e.ref(L), e.ref(Vhat)}));
         if (lit) {
           const QuantityId H = b.step(
               id(Kind::H, light),
@@ -111,15 +148,35 @@ QuantityId illuminate(DerivationBuilder& b, const Problem& p, const Givens& g, c
               id(Kind::RdotV, light),
               fmt::format("The cosine of the angle between the reflected ray and the direction of the eye {}.",
                           at.where),
-              Rsym + " \\cdot \\hat{V}", e.dot(e.ref(R), e.ref(g.Vhat)), true));
+              Rsym + " \\cdot " + Vsym, e.dot(e.ref(R), e.ref(Vhat)), true));
         } else {
-          cosine = e.dot(mirrored, e.ref(g.Vhat));
+          cosine = e.dot(mirrored, e.ref(Vhat));
         }
       }
       specular = e.with_role(e.if_lit(e.ref(NdotL), e.mul({e.ref(g.ks), e.pow(e.max0(cosine), e.ref(g.n))})),
                              Role::Specular);
     }
-    const ExprId factor = e.div(e.ref(g.Il[k]), e.add({e.ref(g.d), e.ref(g.K)}));
+    ExprId factor;
+    if (p.attenuation.form == Attenuation::Form::Notes) {
+      factor = e.div(e.ref(g.Il[k]), e.add({e.ref(g.d), e.ref(g.K)}));
+    } else {
+      // Hearn and Baker's attenuation by the distance, capped at 1 when the problem says so.
+      const Attenuation& a = p.attenuation;
+      const ExprId d = e.ref(distance);
+      const ExprId f = e.div(e.num(1), e.add({e.ref(g.a0), e.mul({e.ref(g.a1), d}),
+                                              e.mul({e.ref(g.a2), e.pow(d, e.num(2))})}));
+      const QuantityId fq = b.step(
+          id(Kind::f, light),
+          fmt::format("The attenuation of {} over the distance {}{}.", words, math(q::subscript("d", sub)),
+                      a.clamp ? ", never more than 1" : ""),
+          q::subscript("f", sub), a.clamp ? e.min1(f) : f);
+      const double dv = b.carried(distance).num(), unclamped = 1 / (a.a0 + a.a1 * dv + a.a2 * dv * dv);
+      if (a.clamp && unclamped > 1) {
+        b.remark(fmt::format("The formula gives more than 1 ({}), so the factor is capped at 1.",
+                             format_fixed(unclamped, b.so_far().decimals())));
+      }
+      factor = e.mul({e.ref(fq), e.ref(g.Il[k])});
+    }
     if (p.components) {
       terms.push_back(term_step(Kind::Diffuse, light, "diff", "diffuse part of " + words,
                                 e.mul({factor, diffuse})));

@@ -18,10 +18,14 @@ struct LitPoint {
   QuantityId normal;          // the step holding the unit normal
   std::string normal_symbol;  // its symbol, "\\hat{N}_{A}"
   std::string where;          // "at vertex A"
+  QuantityId position = 0;    // where the point is, when a point light or the eye's position needs it
 };
 
 // Adds N̂·L̂, R̂ and R̂·V̂ for each light, then the intensity
-//   I = I_a k_a + Σ I_l/(d+K) [k_d (N̂·L̂) + k_s (R̂·V̂)^n].
+//   I = I_a k_a + Σ I_l/(d+K) [k_d (N̂·L̂) + k_s (R̂·V̂)^n],
+// or f I_l [...] with f = 1/(a0 + a1 d + a2 d²) for a point light at distance d. For a point
+// light it first adds L = p_light − p, d = |L| and L̂ = L/d at the point, and for an eye
+// position V = p_eye − p and V̂.
 // The clamps are nodes of the tree: each light's terms are zero where N̂·L̂ ≤ 0 (the light
 // is behind the surface: no R̂ is derived for it there), and (R̂·V̂)^n becomes max(0, R̂·V̂)^n
 // (a reflection pointing away from the eye). The sentences saying which terms a clamp

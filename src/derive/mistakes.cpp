@@ -55,8 +55,11 @@ ExprId unnormalized_view(DerivationBuilder& b, const StepId& id, ExprId f) {
   return id.kind == Kind::Vhat ? unit_of(b.e(), f).value_or(f) : f;
 }
 
+// L/|L| for a light at infinity, or L/d at a point, d being |L| as a step of its own.
 ExprId unnormalized_light(DerivationBuilder& b, const StepId& id, ExprId f) {
-  return id.kind == Kind::Lhat ? unit_of(b.e(), f).value_or(f) : f;
+  if (id.kind != Kind::Lhat) return f;
+  if (const auto x = unit_of(b.e(), f)) return *x;
+  return b.e().node(f).op == Op::Div ? b.e().arg(f, 0) : f;
 }
 
 ExprId no_renormalize(DerivationBuilder& b, const StepId& id, ExprId f) {
@@ -118,7 +121,13 @@ ExprId halfway_vector(DerivationBuilder& b, const StepId& id, ExprId f) {
   const ExprId V = e.arg(f, 1);
   const ExprId R = b.formula_of(e.node(e.arg(f, 0)).ref);  // 2(N·L)N − L
   const ExprId N = e.arg(e.arg(R, 0), 2), L = e.arg(R, 1);
-  const StepId H_id{Technique::Given, Kind::Hhat, Place::None, "", id.light};
+  // One Ĥ serves the whole problem when L̂ and V̂ are the same everywhere; with a point light
+  // or the eye's position each point has its own.
+  auto given = [&](ExprId x) {
+    return e.node(x).op == Op::Ref && b.so_far().quantity(e.node(x).ref).id.technique == Technique::Given;
+  };
+  const StepId H_id = given(L) && given(V) ? StepId{Technique::Given, Kind::Hhat, Place::None, "", id.light}
+                                           : StepId{id.technique, Kind::Hhat, id.place, id.at, id.light};
   std::optional<QuantityId> H = b.find(H_id);
   if (!H) {
     const ExprId sum = e.add({L, V});

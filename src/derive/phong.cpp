@@ -43,7 +43,26 @@ QuantityId shade_phong(DerivationBuilder& b, const Problem& p, const Givens& g) 
                                  "An average of unit vectors is shorter than a unit vector, so the interpolated normal "
                                  "is normalised again before the illumination model uses it.",
                                  named_symbol("\\hat{N}", P), e.unit(e.ref(N)));
-  return illuminate(b, p, g, {Technique::Phong, Place::Point, P, Nhat, named_symbol("\\hat{N}", P), "at " + P},
+  LitPoint at{Technique::Phong, Place::Point, P, Nhat, named_symbol("\\hat{N}", P), "at " + P};
+  if (!g.position.empty()) {
+    // Phong evaluates the model at P itself, so it needs where P is: along the edges as the
+    // ratios say, whichever end the weights convention names first.
+    auto along = [&](const std::string& name, QuantityId from, QuantityId to, QuantityId ratio, const std::string& words) {
+      return b.step({Technique::Phong, Kind::Pos, name == P ? Place::Point : Place::EdgePoint, name}, words,
+                    quantities::position_symbol(latex_name(name)),
+                    e.add({e.ref(from), e.mul({e.ref(ratio), e.sub(e.ref(to), e.ref(from))})}));
+    };
+    auto edge_words = [](const EdgePoint& edge, const char* ratio) {
+      return fmt::format("Where {0} is: the fraction {1} = {2}{0}/{2}{3} of the way from {2} to {3}.", edge.name, ratio,
+                         edge.from, edge.to);
+    };
+    const QuantityId pQ = along(Q.name, g.position.at(Q.from), g.position.at(Q.to), g.u, edge_words(Q, "u"));
+    const QuantityId pR = along(R.name, g.position.at(R.from), g.position.at(R.to), g.w, edge_words(R, "w"));
+    at.position = along(P, pQ, pR, g.t,
+                        fmt::format("Where {0} is: the fraction t = {1}{0}/{1}{2} of the way from {1} to {2}.", P, Q.name,
+                                    R.name));
+  }
+  return illuminate(b, p, g, at,
                     fmt::format("The illumination model, applied at {} itself, gives its intensity.", P));
 }
 

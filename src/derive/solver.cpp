@@ -67,28 +67,49 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
           b.given({Technique::Given, Kind::N, Place::Vertex, v.name}, named_symbol("N", v.name), Value::vector(*v.normal));
     }
   }
+  const bool positions = !p.needs_positions().empty();
+  if (positions) {
+    for (const auto& name : p.edge_vertices()) {
+      g.position[name] = b.given({Technique::Given, Kind::Pos, Place::Vertex, name},
+                                 q::position_symbol(latex_name(name)), Value::vector(*p.vertex(name).position));
+    }
+  }
   std::vector<QuantityId> L;
   for (size_t k = 0; k < p.lights.size(); ++k) {
+    const Light& l = p.lights[k];
     const std::string li = q::light_index(p, k);
     const int light = light_number(p.lights.size(), k);
-    L.push_back(given(b, Kind::L, q::subscript("L", li), Value::vector(p.lights[k].direction), light));
-    g.Il.push_back(given(b, Kind::Il, li.empty() ? "I_l" : "I_{l," + li + "}", p.lights[k].intensity, light));
+    L.push_back(l.at_infinity() ? given(b, Kind::L, q::subscript("L", li), Value::vector(l.direction), light) : 0);
+    g.light_position.push_back(
+        l.at_infinity() ? 0 : given(b, Kind::LightPos, q::light_position_symbol(p, k), Value::vector(*l.position), light));
+    g.Il.push_back(given(b, Kind::Il, li.empty() ? "I_l" : "I_{l," + li + "}", l.intensity, light));
   }
   g.specular = p.has_specular();
   g.blinn = p.specular == Specular::Blinn;
   const QuantityId V = p.viewer ? given(b, Kind::V, "V", Value::vector(*p.viewer)) : 0;
+  if (p.eye && g.specular) g.eye = given(b, Kind::Eye, q::eye_position_symbol(), Value::vector(*p.eye));
   g.Ia = given(b, Kind::Ia, "I_a", p.ambient);
   g.ka = given(b, Kind::ka, "k_a", p.material.ka);
   g.kd = given(b, Kind::kd, "k_d", p.material.kd);
   g.ks = given(b, Kind::ks, "k_s", p.material.ks);
   g.n = given(b, Kind::n, "n", Value::number(p.material.n));
-  g.d = given(b, Kind::d, "d", Value::number(p.attenuation.d));
-  g.K = given(b, Kind::K, "K", Value::number(p.attenuation.K));
+  if (p.attenuation.form == Attenuation::Form::Notes) {
+    g.d = given(b, Kind::d, "d", Value::number(p.attenuation.d));
+    g.K = given(b, Kind::K, "K", Value::number(p.attenuation.K));
+  } else {
+    g.a0 = given(b, Kind::a0, "a_0", Value::number(p.attenuation.a0));
+    g.a1 = given(b, Kind::a1, "a_1", Value::number(p.attenuation.a1));
+    g.a2 = given(b, Kind::a2, "a_2", Value::number(p.attenuation.a2));
+  }
   g.u = given(b, Kind::u, "u", Value::number(p.point.edges[0].ratio));
   g.w = given(b, Kind::w, "w", Value::number(p.point.edges[1].ratio));
   g.t = given(b, Kind::t, "t", Value::number(p.point.span_ratio));
 
   for (size_t k = 0; k < p.lights.size(); ++k) {
+    if (!p.lights[k].at_infinity()) {  // its direction depends on the point: found there
+      g.Lhat.push_back(0);
+      continue;
+    }
     g.Lhat.push_back(b.step({Technique::Given, Kind::Lhat, Place::None, "", light_number(p.lights.size(), k)},
                             p.lights.size() > 1
                                 ? fmt::format("The unit vector towards light {}: its direction divided by its length.", k + 1)
@@ -96,8 +117,13 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
                             q::Lhat_symbol(p, k), e.unit(e.ref(L[k]))));
   }
   if (g.specular) {
-    g.Vhat = b.step({Technique::Given, Kind::Vhat, Place::None, ""}, "The unit vector towards the eye, likewise.", "\\hat{V}",
-                    e.unit(e.ref(V)));
+    if (p.viewer) {
+    const bool likewise = std::any_of(p.lights.begin(), p.lights.end(), [](const Light& l) { return l.at_infinity(); });
+    g.Vhat = b.step({Technique::Given, Kind::Vhat, Place::None, ""},
+                    likewise ? "The unit vector towards the eye, likewise."
+                             : "The unit vector towards the eye: its direction divided by its length.",
+                    "\\hat{V}", e.unit(e.ref(V)));
+    }
   } else if (p.specular != Specular::None) {
     // Nothing is derived to be thrown away: without a specular term neither the eye nor
     // the reflected rays play a part.

@@ -16,6 +16,14 @@ const char* kind_name(const StepId& id) {
     case Kind::n: return "n";
     case Kind::d: return "d";
     case Kind::K: return "K";
+    case Kind::a0: return "a0";
+    case Kind::a1: return "a1";
+    case Kind::a2: return "a2";
+    case Kind::LightPos: return "Lpos";
+    case Kind::Eye: return "E";
+    case Kind::Pos: return "pos";
+    case Kind::Dist: return "d";
+    case Kind::f: return "f";
     case Kind::u: return "u";
     case Kind::w: return "w";
     case Kind::t: return "t";
@@ -52,6 +60,11 @@ const char* kind_words(const StepId& id) {
     case Kind::Diffuse: return "diffuse part";
     case Kind::Specular: return "specular part";
     case Kind::I: return "intensity";
+    case Kind::L: return id.at.empty() ? "L" : "vector towards the light";
+    case Kind::V: return id.at.empty() ? "V" : "vector towards the eye";
+    case Kind::Pos: return "position";
+    case Kind::Dist: return "distance to the light";
+    case Kind::f: return "attenuation factor";
     case Kind::Lhat: return "unit vector towards the light";
     case Kind::Vhat: return "unit vector towards the eye";
     case Kind::Hhat: return "halfway vector";

@@ -78,33 +78,50 @@ std::vector<std::string> describe_given(const Problem& p) {
     }
   }
   for (const auto& v : p.vertices) {
+    const std::string at =
+        v.position ? ", at " + math(quantities::position_symbol(latex_name(v.name)) + " = " + point_latex(*v.position)) + ","
+                   : "";
     if (v.normal) {
-      out.push_back(fmt::format("Vertex {} has the normal {}.", v.name,
+      out.push_back(fmt::format("Vertex {}{} has the normal {}.", v.name, at,
                                 math(named_symbol("N", v.name) + " = " + given_vector(*v.normal))));
     } else {
       out.push_back(v.faces.size() == 1
-                        ? fmt::format("Vertex {} belongs to polygon {} only.", v.name, v.faces[0])
-                        : fmt::format("Polygons {} meet at vertex {}.", and_list(v.faces), v.name));
+                        ? fmt::format("Vertex {}{} belongs to polygon {} only.", v.name, at, v.faces[0])
+                        : fmt::format("Polygons {} meet at vertex {}{}.", and_list(v.faces), v.name,
+                                      at.empty() ? "" : at.substr(0, at.size() - 1)));
     }
   }
   for (size_t k = 0; k < p.lights.size(); ++k) {
     const std::string li = quantities::light_index(p, k);
     const std::string I = li.empty() ? "I_l" : "I_{l," + li + "}";
-    out.push_back(fmt::format("{} at infinity in the direction {}, with intensity {}.",
+    const Light& l = p.lights[k];
+    const std::string where =
+        l.at_infinity() ? "at infinity in the direction " + math(quantities::subscript("L", li) + " = " + given_vector(l.direction))
+                        : "a point light at " + math(quantities::light_position_symbol(p, k) + " = " + point_latex(*l.position));
+    out.push_back(fmt::format("{} {}, with intensity {}.",
                               p.lights.size() > 1 ? fmt::format("Light {} is", k + 1) : std::string("The light is"),
-                              math(quantities::subscript("L", li) + " = " + given_vector(p.lights[k].direction)),
-                              math(I + " = " + given_number(p.lights[k].intensity))));
+                              where, math(I + " = " + given_number(l.intensity))));
   }
   if (p.viewer) out.push_back(fmt::format("The eye is in the direction {}.", math("V = " + given_vector(*p.viewer))));
+  if (p.eye) out.push_back(fmt::format("The eye is at {}.", math(std::string(quantities::eye_position_symbol()) + " = " + point_latex(*p.eye))));
   std::vector<std::string> material{math("k_a = " + given_number(p.material.ka)),
                                     math("k_d = " + given_number(p.material.kd))};
   if (p.specular != Specular::None) {
     material.push_back(math("k_s = " + given_number(p.material.ks)));
     material.push_back(math("n = " + format_given(p.material.n)));
   }
-  out.push_back(fmt::format("The ambient light is {}; the material has {}; the attenuation is {}, {}.",
-                            math("I_a = " + given_number(p.ambient)), and_list(material),
-                            math("d = " + format_given(p.attenuation.d)), math("K = " + format_given(p.attenuation.K))));
+  const Attenuation& a = p.attenuation;
+  const std::string attenuation =
+      a.form == Attenuation::Form::Notes
+          ? fmt::format("the attenuation is {}, {}", math("d = " + format_given(a.d)), math("K = " + format_given(a.K)))
+          : fmt::format("the light fades with the distance d to it by the factor {}{}, where {}",
+                        math(a.clamp ? "f = \\min\\left(1, \\frac{1}{a_0 + a_1 d + a_2 d^{2}}\\right)"
+                                     : "f = \\frac{1}{a_0 + a_1 d + a_2 d^{2}}"),
+                        a.clamp ? " (never more than 1)" : "",
+                        and_list({math("a_0 = " + format_given(a.a0)), math("a_1 = " + format_given(a.a1)),
+                                  math("a_2 = " + format_given(a.a2))}));
+  out.push_back(fmt::format("The ambient light is {}; the material has {}; {}.", math("I_a = " + given_number(p.ambient)),
+                            and_list(material), attenuation));
   if (p.colour()) {
     out.push_back("Intensities and coefficients in brackets are given per channel, (red, green, blue); a single "
                   "number applies to all three.");

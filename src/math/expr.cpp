@@ -89,6 +89,8 @@ class Renderer {
       // takes its whole term out of the sum around it (see terms()).
       case Op::Max0: return render(arg(e, 0));
       case Op::IfLit: return render(arg(e, 1));
+      // A cap is part of the formula as the lecturer sets it, so it is always written.
+      case Op::Min1: return {"\\min\\left(1, " + render(arg(e, 0)).text + "\\right)", kAtom};
       case Op::Add:
       case Op::Sub: {
         const std::vector<std::string> t = terms(e);

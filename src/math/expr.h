@@ -36,6 +36,7 @@ enum class Op : unsigned char {
   Bracket,  // [args[0]]: grouping the notes write with square brackets
   Max0,     // max(0, args[0]): a specular term of a reflection pointing away from the eye is 0
   IfLit,    // args[1] where args[0] > 0, else 0: a light behind the surface adds nothing
+  Min1,     // min(1, args[0]): an attenuation factor capped at 1
 };
 
 // What a term of the illumination model is, so that a mistake can find it and a sentence
@@ -72,6 +73,7 @@ class ExprPool {
   ExprId bracket(ExprId a) { return make(Op::Bracket, {a}); }
   ExprId max0(ExprId a) { return make(Op::Max0, {a}); }
   ExprId if_lit(ExprId cosine, ExprId term) { return make(Op::IfLit, {cosine, term}); }
+  ExprId min1(ExprId a) { return make(Op::Min1, {a}); }
   // The unit vector along a: a/|a|.
   ExprId unit(ExprId a) { return div(a, length(a)); }
   // The same node with args replaced (a rewrite), and the node e tagged with a role.
@@ -141,6 +143,8 @@ inline bool positive(const Interval& x) { return x.lo > 0; }
 inline bool never_positive(const Interval& x) { return x.hi <= 0; }
 inline double max0(double x) { return x > 0 ? x : 0; }
 inline Interval max0(const Interval& x) { return {x.lo > 0 ? x.lo : 0, x.hi > 0 ? x.hi : 0}; }
+inline double min1(double x) { return x < 1 ? x : 1; }
+inline Interval min1(const Interval& x) { return {x.lo < 1 ? x.lo : 1, x.hi < 1 ? x.hi : 1}; }
 inline double pow_of(double a, double n) { return std::pow(a, n); }
 inline Interval pow_of(const Interval& a, const Interval& n) { return pow(a, n.lo); }
 
@@ -224,6 +228,11 @@ ValueT<T> evaluate(const ExprPool& pool, ExprId e, const Lookup& lookup) {
       const V a = arg(0);
       if (a.kind != ValueKind::Number) mismatch();
       return V::number(max0(a.c.x));
+    }
+    case Op::Min1: {
+      const V a = arg(0);
+      if (a.kind != ValueKind::Number) mismatch();
+      return V::number(min1(a.c.x));
     }
     case Op::IfLit: {
       const V cosine = arg(0);

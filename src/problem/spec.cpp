@@ -61,6 +61,14 @@ bool Problem::has_specular() const {
   return false;
 }
 
+std::string Problem::needs_positions() const {
+  for (const auto& l : lights) {
+    if (!l.at_infinity()) return "the problem has a point light";
+  }
+  if (eye && specular != Specular::None) return "the problem has an eye position";
+  return "";
+}
+
 namespace {
 
 constexpr size_t kMaxNameLength = 32;  // characters (code points), not bytes
@@ -146,7 +154,7 @@ std::vector<JsonReader> items(const JsonReader& r, size_t min_size, const std::s
 
 Problem parse_problem(const json& document, const std::string& file) {
   const JsonReader root(document, file);
-  root.require_object({"title", "statement", "faces", "vertices", "lights", "ambient", "viewer",
+  root.require_object({"title", "statement", "faces", "vertices", "lights", "ambient", "viewer", "eye",
                        "material", "attenuation", "point", "techniques", "conventions", "components",
                        "precision", "checking"});
   Problem p;
@@ -171,7 +179,7 @@ Problem parse_problem(const json& document, const std::string& file) {
 
   std::vector<std::string> vertex_names;
   for (const auto& vr : items(root.at("vertices"), 1, "an array of vertices")) {
-    vr.require_object({"name", "faces", "normal"});
+    vr.require_object({"name", "faces", "normal", "position"});
     Vertex v;
     v.name = read_name(vr);
     v.pointer = vr.pointer();
@@ -189,6 +197,7 @@ Problem parse_problem(const json& document, const std::string& file) {
         v.faces.push_back(name);
       }
     }
+    if (vr.has("position")) v.position = vr.at("position").vec3();
     p.vertices.push_back(v);
     vertex_names.push_back(v.name);
   }
@@ -198,8 +207,16 @@ Problem parse_problem(const json& document, const std::string& file) {
     lights.fail(fmt::format("more than {} lights; an exercise needs a few", kMaxLights));
   }
   for (const auto& lr : items(lights, 1, "an array of at least one light")) {
-    lr.require_object({"direction", "intensity"});
-    p.lights.push_back({lr.at("direction").nonzero_vec3(), intensity(lr.at("intensity")), lr.pointer()});
+    lr.require_object({"direction", "position", "intensity"});
+    if (lr.has("direction") == lr.has("position")) {
+      lr.fail("a light needs exactly one of \"direction\" (a light at infinity) or \"position\" (a point light)");
+    }
+    Light l;
+    if (lr.has("direction")) l.direction = lr.at("direction").nonzero_vec3();
+    else l.position = lr.at("position").vec3();
+    l.intensity = intensity(lr.at("intensity"));
+    l.pointer = lr.pointer();
+    p.lights.push_back(l);
   }
 
   // The specular convention decides which of the material's keys and the eye are needed.
@@ -210,7 +227,13 @@ Problem parse_problem(const json& document, const std::string& file) {
   const bool specular = p.specular != Specular::None;
 
   p.ambient = intensity(root.at("ambient"));
-  if (specular || root.has("viewer")) p.viewer = root.at("viewer").nonzero_vec3();
+  // The eye: a direction (at infinity) or a position, and neither only without a specular term.
+  if (root.has("viewer") && root.has("eye")) {
+    root.at("eye").fail("give the eye's direction (\"viewer\") or its position (\"eye\"), not both");
+  }
+  if (root.has("viewer")) p.viewer = root.at("viewer").nonzero_vec3();
+  else if (root.has("eye")) p.eye = root.at("eye").vec3();
+  else if (specular) root.fail("missing required key \"viewer\" (the direction of the eye) or \"eye\" (its position)");
 
   const JsonReader m = root.at("material");
   m.require_object({"ka", "kd", "ks", "n"});
@@ -230,12 +253,40 @@ Problem parse_problem(const json& document, const std::string& file) {
 
   if (root.has("attenuation")) {
     const JsonReader a = root.at("attenuation");
-    a.require_object({"d", "K"});
-    if (a.has("d")) p.attenuation.d = a.at("d").number_at_least(0, "a number ≥ 0");
-    if (a.has("K")) p.attenuation.K = a.at("K").number_at_least(0, "a number ≥ 0");
-    // The light term is divided by d + K: a smaller sum makes it absurdly large.
-    if (!(p.attenuation.d + p.attenuation.K >= kMinAttenuation)) {
-      a.fail(fmt::format("d + K must be at least 1e-6, got {} + {}", p.attenuation.d, p.attenuation.K));
+    a.require_object({"d", "K", "a0", "a1", "a2", "clamp"});
+    const bool notes = a.has("d") || a.has("K");
+    const bool distance = a.has("a0") || a.has("a1") || a.has("a2") || a.has("clamp");
+    if (notes && distance) {
+      a.fail("use either the notes' {\"d\", \"K\"} or {\"a0\", \"a1\", \"a2\"}, not both");
+    }
+    if (distance) {
+      p.attenuation.form = Attenuation::Form::Distance;
+      p.attenuation.a0 = a.at("a0").number_at_least(0, "a number ≥ 0");
+      p.attenuation.a1 = a.at("a1").number_at_least(0, "a number ≥ 0");
+      p.attenuation.a2 = a.at("a2").number_at_least(0, "a number ≥ 0");
+      if (a.has("clamp")) {
+        const JsonReader c = a.at("clamp");
+        if (!c.value().is_boolean()) c.expected("true or false");
+        p.attenuation.clamp = c.value().get<bool>();
+      }
+      if (p.attenuation.a0 + p.attenuation.a1 + p.attenuation.a2 <= 0) {
+        a.fail("a0, a1 and a2 are all 0, so the factor 1/(a0 + a1 d + a2 d²) is undefined");
+      }
+      // The factor needs the distance to the light, which a light at infinity does not have.
+      for (const auto& l : p.lights) {
+        if (l.at_infinity()) {
+          throw InputError(file, l.pointer,
+                           "attenuation by a0, a1 and a2 needs the distance to the light, but this light is at "
+                           "infinity; give it a \"position\"");
+        }
+      }
+    } else {
+      if (a.has("d")) p.attenuation.d = a.at("d").number_at_least(0, "a number ≥ 0");
+      if (a.has("K")) p.attenuation.K = a.at("K").number_at_least(0, "a number ≥ 0");
+      // The light term is divided by d + K: a smaller sum makes it absurdly large.
+      if (!(p.attenuation.d + p.attenuation.K >= kMinAttenuation)) {
+        a.fail(fmt::format("d + K must be at least 1e-6, got {} + {}", p.attenuation.d, p.attenuation.K));
+      }
     }
   }
 
@@ -259,6 +310,17 @@ Problem parse_problem(const json& document, const std::string& file) {
     e.pointer = er.pointer();
   }
   p.point.span_ratio = pt.at("span_ratio").number_between(0, 1, "a ratio from 0 to 1");
+
+  // A point light or an eye position needs the position of every point the model is evaluated at.
+  if (const std::string why = p.needs_positions(); !why.empty()) {
+    for (const auto& name : p.edge_vertices()) {
+      const Vertex& v = p.vertex(name);
+      if (!v.position) {
+        throw InputError(file, v.pointer, fmt::format("vertex {} has no \"position\"; it is needed because {}",
+                                                      quote(name), why));
+      }
+    }
+  }
 
   if (root.has("techniques")) {
     p.techniques.clear();

@@ -31,14 +31,17 @@ struct Vertex {
   std::string name;
   std::vector<std::string> faces;  // empty when normal is given
   std::optional<Vec3> normal;
+  std::optional<Vec3> position;    // needed with a point light or an eye position
   std::string pointer;
 };
 
-// A light at infinity. Point lights will add a position.
+// A light at infinity, given by its direction, or a point light, given by its position.
 struct Light {
-  Vec3 direction;   // from the surface towards the light
-  Value intensity;  // a number, or a colour (r, g, b)
+  Vec3 direction;               // at infinity: from the surface towards the light
+  std::optional<Vec3> position; // a point light: where it is
+  Value intensity;              // a number, or a colour (r, g, b)
   std::string pointer;
+  bool at_infinity() const { return !position; }
 };
 
 // Each coefficient a number or a colour (r, g, b); with no specular term k_s is 0 and n unused.
@@ -47,9 +50,15 @@ struct Material {
   double n = 0;
 };
 
-// The light term is divided by d + K.
+// How the light fades: the notes' 1/(d + K), with d and K given constants, or Hearn and
+// Baker's f = 1/(a0 + a1 d + a2 d²), d the distance to a point light, optionally min(1, f).
 struct Attenuation {
+  enum class Form { Notes, Distance };
+  Form form = Form::Notes;
   double d = 0, K = 1;
+  double a0 = 1, a1 = 0, a2 = 0;
+  bool clamp = false;
+  std::string pointer = "/attenuation";
 };
 
 // A point on a polygon edge: AQ/AB = ratio for from = A, to = B.
@@ -77,7 +86,8 @@ struct Problem {
   std::vector<Vertex> vertices;
   std::vector<Light> lights;
   Value ambient;                // a number, or a colour (r, g, b)
-  std::optional<Vec3> viewer;   // absent only when there is no specular term
+  std::optional<Vec3> viewer;   // the direction of the eye, at infinity
+  std::optional<Vec3> eye;      // or its position; neither only when there is no specular term
   Material material;
   Attenuation attenuation;
   SamplePoint point;
@@ -98,6 +108,9 @@ struct Problem {
   bool colour() const;
   // Whether the illumination model has a specular term (one not zero in every channel).
   bool has_specular() const;
+  // Why every point where the model is evaluated needs a position ("the problem has a
+  // point light"), or "" when none does.
+  std::string needs_positions() const;
 };
 
 // Validates and reads a problem; throws InputError naming `file` and the JSON pointer.

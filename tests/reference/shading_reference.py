@@ -674,9 +674,9 @@ class ExtendedSolver(Solver):
 
     def model_at(self, tech, x, nhat, pos=None):
         s, m = self.spec, self.spec["material"]
-        vhat = self.view_at(tech, x, pos) if self.specular != "none" else None
         ks = m.get("ks", 0)
         specular_on = self.specular != "none" and not all_zero(ks)
+        vhat = self.view_at(tech, x, pos) if specular_on or self.legacy else None  # nothing reads V otherwise
         ambient = cmul(s["ambient"], m["ka"])
         if self.components:
             ambient = self.step(f"{tech}.ambient_{x}", ambient, kind=self.ikind)
