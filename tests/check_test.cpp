@@ -334,3 +334,17 @@ TEST_CASE("The report prints a range with the places that tell its ends apart, a
   const std::string single = check_markdown(colour, mark(colour, R"({"answers": {"flat": [0.444, 0.94, 0.726]}})"));
   CHECK(single.find("$([0.444, 0.444], [0.940, 0.940], [0.726, 0.726])$") != std::string::npos);
 }
+
+TEST_CASE("unnormalized-light is named at a point light, with the distance it should have divided by", "[check]") {
+  std::ifstream in(SHADESTEP_SOURCE_DIR "/problems/diamond-lamp-and-eye.json");
+  const Marker m(parse_problem(nlohmann::json::parse(in), "diamond.json"));
+  // At D the light is at (5, 5, 5) − (0, 1, 0) = (5, 4, 5), |L| = √66 = 8.1240, and
+  // N̂_D = (0, 0.6, 0.8): with L itself, N̂·L = 0.6 × 4 + 0.8 × 5 = 6.40 (the key: 6.4/√66 = 0.79).
+  const Report r = mark(m, R"({"answers": {"gouraud.NdotL_D": 6.40}})");
+  const Verdict& v = verdict(r, "gouraud.NdotL_D");
+  REQUIRE(v.mistake);
+  CHECK(mistake_code(*v.mistake) == "unnormalized-light");
+  CHECK(rich_to_plain(v.message) ==
+        "You used $L_{D}$ without dividing it by its length, $\\left|L_{D}\\right| = 8.12$. Worked that way, "
+        "$\\hat{N}_{D} \\cdot \\hat{L}_{D} = 6.40$; the right value is 0.79.");
+}
