@@ -117,3 +117,37 @@ TEST_CASE("solve validates the checking object as check does, step ids included"
   CHECK(r.err.empty());
   std::filesystem::remove(path);
 }
+
+TEST_CASE("solve --out-dir writes one output per problem and skips a bad one by name", "[cli][batch]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "shadestep-out-dir-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "in" / "other");
+  const std::string bad = (dir / "in" / "bad.json").string();
+  std::ofstream(bad) << R"({"title": 1})";
+  // A second rogers-surface.json from another folder must not overwrite the first.
+  const std::string copy = (dir / "in" / "other" / "rogers-surface.json").string();
+  fs::copy_file(kRogers, copy);
+  const std::string out = (dir / "out").string();
+  const Run r = solve({kRogers, bad, kTwoLights, copy, "--out-dir", out, "--format", "json"});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err == bad + ": /title: expected a string, got 1\n");
+  CHECK(fs::exists(dir / "out" / "rogers-surface.json"));
+  CHECK(fs::exists(dir / "out" / "rogers-surface-2.json"));
+  CHECK(fs::exists(dir / "out" / "two-lights.json"));
+  CHECK_FALSE(fs::exists(dir / "out" / "bad.json"));
+  // Each output is that problem's derivation alone, as solve FILE --format json writes it.
+  std::ifstream written(dir / "out" / "two-lights.json");
+  std::stringstream text;
+  text << written.rdbuf();
+  CHECK(text.str() == solve({kTwoLights, "--format", "json"}).out);
+
+  const Run md = solve({kRogers, "--out-dir", out});
+  CHECK(md.status == 0);
+  CHECK(fs::exists(dir / "out" / "rogers-surface.md"));
+  const Run both = solve({kRogers, "--out-dir", out, "-o", (dir / "x.md").string()});
+  CHECK(both.status == 2);
+  CHECK(both.err == "shadestep: --out-dir writes one file per problem; -o writes them all into one: give one of them\n");
+  fs::remove_all(dir);
+}

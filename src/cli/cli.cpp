@@ -33,6 +33,7 @@ struct SolveArgs {
   std::vector<std::string> files;
   Format format = Format::Markdown;
   std::string output;
+  std::string out_dir;
   std::optional<int> decimals;
   std::optional<Carry> carry;
   std::optional<Weights> weights;
@@ -51,6 +52,9 @@ void add_solve(CLI::App& app, SolveArgs& a) {
                                        {{"md", Format::Markdown}, {"json", Format::Json}, {"tex", Format::Tex}})
                         ->default_str("md");
   solve->add_option("-o,--output", a.output, "Write to this file instead of standard output; a .pdf is typeset by pdflatex");
+  solve->add_option("--out-dir", a.out_dir,
+                    "Write one output per problem file into this folder (STEM.md, .json or .tex); a bad file is "
+                    "reported and skipped");
   solve->add_option("--decimals", a.decimals, "Decimal places shown (overrides the problem)")->check(CLI::Range(0, 10));
   add_choice<Carry>(solve, "--carry", a.carry, "Later steps use exact or displayed values",
                     {{"exact", Carry::Exact}, {"displayed", Carry::Displayed}});
@@ -77,18 +81,35 @@ void emit(const std::string& content, const std::string& output, const std::vect
   else write_file_atomically(output, content, inputs);
 }
 
-// The SVG files for --figures DIR: DIR/STEM.svg after each problem file, made unique.
-std::vector<std::string> figure_paths(const std::vector<std::string>& files, const std::string& dir) {
+// DIR/STEM.EXT after each problem file, made unique with -2, -3, … (two files of one stem
+// in different folders, or standard input, which is "problem").
+std::vector<std::string> paths_by_stem(const std::vector<std::string>& files, const std::string& dir,
+                                       const std::string& ext) {
   std::vector<std::string> paths;
   for (const auto& file : files) {
     const std::string stem = file == "-" ? "problem" : fs::path(file).stem().string();
-    std::string path = (fs::path(dir) / (stem + ".svg")).string();
+    std::string path = (fs::path(dir) / (stem + ext)).string();
     for (int n = 2; std::find(paths.begin(), paths.end(), path) != paths.end(); ++n) {
-      path = (fs::path(dir) / (stem + "-" + std::to_string(n) + ".svg")).string();
+      path = (fs::path(dir) / (stem + "-" + std::to_string(n) + ext)).string();
     }
     paths.push_back(path);
   }
   return paths;
+}
+
+const char* extension(Format f) {
+  switch (f) {
+    case Format::Markdown: return ".md";
+    case Format::Json: return ".json";
+    case Format::Tex: return ".tex";
+  }
+  return "";
+}
+
+void create_folder(const std::string& dir, const std::string& what) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "", "cannot create the folder for the " + what + ": " + ec.message());
 }
 
 // path as a link from the folder of the Markdown output (the working folder for stdout).
@@ -97,7 +118,64 @@ std::string relative_link(const std::string& path, const std::string& output) {
   return fs::absolute(path).lexically_normal().lexically_relative(base.lexically_normal()).generic_string();
 }
 
-int run_solve(SolveArgs a, std::ostream& out) {
+// The document of the solved problems in a's format, each figure linked as seen from `output`.
+std::string render(const SolveArgs& a, const std::vector<Problem>& problems, const std::vector<Derivation>& derivations,
+                   const std::vector<std::string>& svgs, const std::string& output) {
+  if (a.format == Format::Json) {
+    if (derivations.size() == 1) return derivation_json(derivations[0]).dump(2) + "\n";
+    nlohmann::json all = nlohmann::json::array();
+    for (const auto& d : derivations) all.push_back(derivation_json(d));
+    return all.dump(2) + "\n";
+  }
+  std::vector<DocumentProblem> entries;
+  for (size_t i = 0; i < problems.size(); ++i) {
+    std::string figure;
+    if (a.format == Format::Tex) figure = figure_tikz(figure_layout(problems[i]));
+    else if (!svgs.empty()) figure = markdown_figure(problems[i], relative_link(svgs[i], output));
+    entries.push_back({&problems[i], &derivations[i], figure});
+  }
+  DocumentOptions document;
+  document.part = a.part;
+  document.title = a.title;
+  document.course = a.course;
+  document.date = a.date;
+  const std::optional<std::string> tmpl = a.template_path.empty() ? std::nullopt : std::optional(a.template_path);
+  return a.format == Format::Tex ? render_latex(entries, document, a.fragment, tmpl) : render_markdown(entries, document, tmpl);
+}
+
+Problem load_and_solve(const std::string& file, const SolveOptions& options, std::vector<Derivation>& derivations) {
+  Problem p = apply_options(load_problem(file), options);
+  derivations.push_back(solve(p));
+  validate_checking(p, derivations.back());  // a typo in "checking" fails here, not in check
+  return p;
+}
+
+// --out-dir: one output per problem file. A bad file is reported by name and skipped; the
+// others are still written, and the exit status says that one failed.
+int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err) {
+  create_folder(a.out_dir, "outputs");
+  if (!a.figures.empty()) create_folder(a.figures, "figures");
+  const std::vector<std::string> outputs = paths_by_stem(a.files, a.out_dir, extension(a.format));
+  const std::vector<std::string> svgs = a.figures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.figures, ".svg");
+  std::vector<std::string> inputs = a.files;
+  inputs.push_back(a.template_path);
+  int status = kExitOk;
+  for (size_t i = 0; i < a.files.size(); ++i) {
+    try {
+      std::vector<Derivation> derivations;
+      const std::vector<Problem> problems{load_and_solve(a.files[i], options, derivations)};
+      const std::vector<std::string> svg = svgs.empty() ? svgs : std::vector<std::string>{svgs[i]};
+      if (!svg.empty()) write_file_atomically(svg[0], figure_svg(figure_layout(problems[0])), inputs);
+      write_file_atomically(outputs[i], render(a, problems, derivations, svg, outputs[i]), inputs);
+    } catch (const InputError& e) {
+      err << e.what() << "\n";
+      status = kExitBadInput;
+    }
+  }
+  return status;
+}
+
+int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
   const bool pdf = ends_with(a.output, ".pdf");
   const bool format_given = a.format_option->count() > 0;
   if ((pdf || a.fragment) && !format_given) a.format = Format::Tex;
@@ -110,49 +188,28 @@ int run_solve(SolveArgs a, std::ostream& out) {
   if (!a.figures.empty() && a.format == Format::Tex) {
     throw UsageError("--figures is for Markdown; LaTeX draws each figure in TikZ inside the document");
   }
+  if (!a.out_dir.empty() && !a.output.empty()) {
+    throw UsageError("--out-dir writes one file per problem; -o writes them all into one: give one of them");
+  }
 
   SolveOptions options;
   options.decimals = a.decimals;
   options.carry = a.carry;
   options.weights = a.weights;
+  if (!a.out_dir.empty()) return run_batch(a, options, err);
   std::vector<Problem> problems;
   std::vector<Derivation> derivations;
-  for (const auto& file : a.files) {
-    problems.push_back(apply_options(load_problem(file), options));
-    derivations.push_back(solve(problems.back()));
-    validate_checking(problems.back(), derivations.back());  // a typo in "checking" fails here, not in check
-  }
+  for (const auto& file : a.files) problems.push_back(load_and_solve(file, options, derivations));
   std::vector<std::string> inputs = a.files;
   inputs.push_back(a.template_path);
 
-  std::string content;
+  const std::vector<std::string> svgs =
+      a.figures.empty() || a.format != Format::Markdown ? std::vector<std::string>{} : paths_by_stem(a.files, a.figures, ".svg");
+  std::string content = render(a, problems, derivations, svgs, a.output);
   if (a.format == Format::Json) {
-    if (derivations.size() == 1) {
-      content = derivation_json(derivations[0]).dump(2) + "\n";
-    } else {
-      nlohmann::json all = nlohmann::json::array();
-      for (const auto& d : derivations) all.push_back(derivation_json(d));
-      content = all.dump(2) + "\n";
-    }
     emit(content, a.output, inputs, out);
     return kExitOk;
   }
-
-  const std::vector<std::string> svgs = a.figures.empty() ? std::vector<std::string>{} : figure_paths(a.files, a.figures);
-  std::vector<DocumentProblem> entries;
-  for (size_t i = 0; i < problems.size(); ++i) {
-    std::string figure;
-    if (a.format == Format::Tex) figure = figure_tikz(figure_layout(problems[i]));
-    else if (!svgs.empty()) figure = markdown_figure(problems[i], relative_link(svgs[i], a.output));
-    entries.push_back({&problems[i], &derivations[i], figure});
-  }
-  DocumentOptions document;
-  document.part = a.part;
-  document.title = a.title;
-  document.course = a.course;
-  document.date = a.date;
-  const std::optional<std::string> tmpl = a.template_path.empty() ? std::nullopt : std::optional(a.template_path);
-  content = a.format == Format::Tex ? render_latex(entries, document, a.fragment, tmpl) : render_markdown(entries, document, tmpl);
   if (pdf) content = typeset_pdf(content, a.output);
   // The document first, then its figures: a failure before (bad input, a LaTeX error, an
   // output that cannot be written) leaves no figure behind, and a figure that cannot be
@@ -161,9 +218,7 @@ int run_solve(SolveArgs a, std::ostream& out) {
   if (to_file || a.figures.empty()) emit(content, a.output, inputs, out);
   if (!a.figures.empty()) {
     try {
-      std::error_code ec;
-      fs::create_directories(a.figures, ec);
-      if (ec) throw InputError(a.figures, "", "cannot create the folder for the figures: " + ec.message());
+      create_folder(a.figures, "figures");
       for (size_t i = 0; i < problems.size(); ++i) {
         write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
       }
@@ -215,7 +270,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
 
   try {
-    if (app.got_subcommand("solve")) return run_solve(solve_args, out);
+    if (app.got_subcommand("solve")) return run_solve(solve_args, out, err);
     if (app.got_subcommand("check")) return run_check(check_args, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
