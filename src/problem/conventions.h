@@ -6,8 +6,9 @@ namespace shadestep {
 
 // A shading technique, or the given data and what is worked out from them before any
 // technique starts (the unit light and eye vectors): the part of a derivation a step is in.
-enum class Technique { Given, Flat, Gouraud, Phong };
-const char* technique_name(Technique t);  // "given", "flat", "gouraud", "phong"
+// Lighting is the illumination model at a single point with a given normal, no polygon.
+enum class Technique { Given, Flat, Gouraud, Phong, Lighting };
+const char* technique_name(Technique t);  // "given", "flat", "gouraud", "phong", "lighting"
 
 // Which end of an interpolation gets which weight.
 enum class Weights {

@@ -18,6 +18,7 @@ const char* technique_name(Technique t) {
     case Technique::Flat: return "flat";
     case Technique::Gouraud: return "gouraud";
     case Technique::Phong: return "phong";
+    case Technique::Lighting: return "lighting";
   }
   return "";
 }
@@ -67,6 +68,7 @@ constexpr size_t kMaxNameLength = 32;  // characters (code points), not bytes
 constexpr size_t kMaxItems = 1000;  // faces, vertices: far beyond any exercise
 constexpr size_t kMaxLights = 16;   // each light adds steps at every lit point
 constexpr double kMinAttenuation = 1e-6;  // the least d + K
+const std::vector<std::string> kPointKeys{"name", "normal", "face", "edges", "span_ratio"};
 
 // A face, vertex or point name. It becomes part of step ids such as gouraud.NdotL_A@2,
 // so it may not hold the "." and "@" that separate their parts.
@@ -162,15 +164,30 @@ Problem parse_problem(const json& document, const std::string& file) {
     names.push_back(name);
   };
 
+  // The light at a single point: a point with its own normal, and no polygon at all.
+  const bool single = root.has("point") && root.at("point").has("normal");
+  if (single) {
+    for (const char* key : {"faces", "vertices", "techniques"}) {
+      if (root.has(key)) {
+        root.at(key).fail(fmt::format("a single point with a \"normal\" has no polygon, so leave {} out", quote(key)));
+      }
+    }
+  } else if (root.has("point") && root.at("point").value().is_object() && !root.at("point").has("face") &&
+             !root.at("point").has("edges")) {
+    root.at("point").require_object(kPointKeys);  // a misspelt "normal" is named as such
+    root.at("point").fail(
+        "a point needs a \"normal\" (the light at a single point) or a \"face\" and \"edges\" (a point on a polygon)");
+  }
+
   std::vector<std::string> face_names;
-  for (const auto& fr : items(root.at("faces"), 1, "an array of at least one face")) {
+  for (const auto& fr : single ? std::vector<JsonReader>{} : items(root.at("faces"), 1, "an array of at least one face")) {
     p.faces.push_back(read_face(fr));
     claim(fr, p.faces.back().name);
     face_names.push_back(p.faces.back().name);
   }
 
   std::vector<std::string> vertex_names;
-  for (const auto& vr : items(root.at("vertices"), 1, "an array of vertices")) {
+  for (const auto& vr : single ? std::vector<JsonReader>{} : items(root.at("vertices"), 1, "an array of vertices")) {
     vr.require_object({"name", "faces", "normal"});
     Vertex v;
     v.name = read_name(vr);
@@ -240,25 +257,33 @@ Problem parse_problem(const json& document, const std::string& file) {
   }
 
   const JsonReader pt = root.at("point");
-  pt.require_object({"name", "face", "edges", "span_ratio"});
+  pt.require_object(kPointKeys);
   p.point.name = read_name(pt);
   claim(pt, p.point.name);
-  p.point.face = read_reference(pt.at("face"), face_names, "face");
-  const JsonReader edges = pt.at("edges");
-  if (!edges.value().is_array() || edges.value().size() != 2) edges.expected("an array of two edge points");
-  for (size_t i = 0; i < 2; ++i) {
-    const JsonReader er = edges.at(i);
-    er.require_object({"name", "from", "to", "ratio"});
-    EdgePoint& e = p.point.edges[i];
-    e.name = read_name(er);
-    claim(er, e.name);
-    e.from = read_reference(er.at("from"), vertex_names, "vertex");
-    e.to = read_reference(er.at("to"), vertex_names, "vertex");
-    if (e.from == e.to) er.at("to").fail("an edge needs two different vertices");
-    e.ratio = er.at("ratio").number_between(0, 1, "a ratio from 0 to 1");
-    e.pointer = er.pointer();
+  if (single) {
+    for (const char* key : {"face", "edges", "span_ratio"}) {
+      if (pt.has(key)) pt.at(key).fail(fmt::format("a single point with a \"normal\" lies on no polygon, so leave {} out", quote(key)));
+    }
+    p.point.normal = pt.at("normal").nonzero_vec3();
+    p.techniques = {Technique::Lighting};
+  } else {
+    p.point.face = read_reference(pt.at("face"), face_names, "face");
+    const JsonReader edges = pt.at("edges");
+    if (!edges.value().is_array() || edges.value().size() != 2) edges.expected("an array of two edge points");
+    for (size_t i = 0; i < 2; ++i) {
+      const JsonReader er = edges.at(i);
+      er.require_object({"name", "from", "to", "ratio"});
+      EdgePoint& e = p.point.edges[i];
+      e.name = read_name(er);
+      claim(er, e.name);
+      e.from = read_reference(er.at("from"), vertex_names, "vertex");
+      e.to = read_reference(er.at("to"), vertex_names, "vertex");
+      if (e.from == e.to) er.at("to").fail("an edge needs two different vertices");
+      e.ratio = er.at("ratio").number_between(0, 1, "a ratio from 0 to 1");
+      e.pointer = er.pointer();
+    }
+    p.point.span_ratio = pt.at("span_ratio").number_between(0, 1, "a ratio from 0 to 1");
   }
-  p.point.span_ratio = pt.at("span_ratio").number_between(0, 1, "a ratio from 0 to 1");
 
   if (root.has("techniques")) {
     p.techniques.clear();

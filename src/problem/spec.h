@@ -59,12 +59,14 @@ struct EdgePoint {
   std::string pointer;
 };
 
-// The point being shaded, between two edge points on one scan line.
+// The point being shaded, between two edge points on one scan line, or a single point
+// with its own normal and no polygon (then face, edges and span_ratio are unused).
 // Screen coordinates and several points per problem will come as other ways to fill it.
 struct SamplePoint {
   std::string name, face;
   std::array<EdgePoint, 2> edges;
   double span_ratio = 0;  // QP/QR
+  std::optional<Vec3> normal;  // lighting at a single point: the normal there, as given
   std::string pointer = "/point";
 };
 
@@ -92,6 +94,9 @@ struct Problem {
 
   const Face& face(const std::string& name) const;
   const Vertex& vertex(const std::string& name) const;
+  // Whether the problem asks for the light at a single point with a given normal: no
+  // faces, no vertices, no techniques, and Technique::Lighting alone.
+  bool single_point() const { return point.normal.has_value(); }
   // The vertices at the ends of the point's two edges, each once, in order.
   std::vector<std::string> edge_vertices() const;
   // Whether any intensity or coefficient is given per channel: then every intensity is a colour.
