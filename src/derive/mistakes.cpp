@@ -44,10 +44,11 @@ bool is_interpolation(const StepId& id) {
 }
 
 ExprId unnormalized_normal(DerivationBuilder& b, const StepId& id, ExprId f) {
-  // Vertex normals and flat's face normal; not the face normals summed under unit-sum,
-  // nor the interpolated normal at P (that is no-renormalize).
-  const bool vertex_or_flat = id.place == Place::Vertex || id.technique == Technique::Flat;
-  if (id.kind != Kind::Nhat || !vertex_or_flat) return f;
+  // Vertex normals, flat's face normal and a single point's given normal; not the face
+  // normals summed under unit-sum, nor the interpolated normal at P (that is no-renormalize).
+  const bool given_normal = id.place == Place::Vertex || id.technique == Technique::Flat ||
+                            id.technique == Technique::Lighting;
+  if (id.kind != Kind::Nhat || !given_normal) return f;
   return unit_of(b.e(), f).value_or(f);
 }
 

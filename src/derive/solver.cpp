@@ -8,6 +8,7 @@
 
 #include "derive/flat.h"
 #include "derive/gouraud.h"
+#include "derive/lighting.h"
 #include "derive/phong.h"
 #include "derive/givens.h"
 #include "derive/vertex_normals.h"
@@ -67,6 +68,11 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
           b.given({Technique::Given, Kind::N, Place::Vertex, v.name}, named_symbol("N", v.name), Value::vector(*v.normal));
     }
   }
+  if (p.single_point()) {
+    const std::string& P = p.point.name;
+    g.normal[P] = b.given({Technique::Given, Kind::N, Place::Point, P}, named_symbol("N", P),
+                          Value::vector(*p.point.normal));
+  }
   std::vector<QuantityId> L;
   for (size_t k = 0; k < p.lights.size(); ++k) {
     const std::string li = q::light_index(p, k);
@@ -84,9 +90,11 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
   g.n = given(b, Kind::n, "n", Value::number(p.material.n));
   g.d = given(b, Kind::d, "d", Value::number(p.attenuation.d));
   g.K = given(b, Kind::K, "K", Value::number(p.attenuation.K));
-  g.u = given(b, Kind::u, "u", Value::number(p.point.edges[0].ratio));
-  g.w = given(b, Kind::w, "w", Value::number(p.point.edges[1].ratio));
-  g.t = given(b, Kind::t, "t", Value::number(p.point.span_ratio));
+  if (!p.single_point()) {  // the ratios place the point on a polygon
+    g.u = given(b, Kind::u, "u", Value::number(p.point.edges[0].ratio));
+    g.w = given(b, Kind::w, "w", Value::number(p.point.edges[1].ratio));
+    g.t = given(b, Kind::t, "t", Value::number(p.point.span_ratio));
+  }
 
   for (size_t k = 0; k < p.lights.size(); ++k) {
     g.Lhat.push_back(b.step({Technique::Given, Kind::Lhat, Place::None, "", light_number(p.lights.size(), k)},
@@ -121,6 +129,7 @@ Derivation solve(const Problem& problem, const SolveOptions& options) {
       case Technique::Flat: b.result(t, shade_flat(b, p, g)); break;
       case Technique::Gouraud: b.result(t, shade_gouraud(b, p, g)); break;
       case Technique::Phong: b.result(t, shade_phong(b, p, g)); break;
+      case Technique::Lighting: b.result(t, shade_lighting(b, p, g)); break;
       case Technique::Given: break;
     }
   }
@@ -138,7 +147,9 @@ Derivation solve(const Problem& problem, const SolveOptions& options) {
 
 std::string resolve_step_id(const std::string& written, const Derivation& d, const std::string& point_name) {
   std::string id = written;
-  if (written == "flat" || written == "gouraud" || written == "phong") id = written + ".I_" + point_name;
+  if (written == "flat" || written == "gouraud" || written == "phong" || written == "lighting") {
+    id = written + ".I_" + point_name;
+  }
   return d.find_step(id) ? id : "";
 }
 

@@ -30,8 +30,8 @@ Problem apply_options(Problem problem, const SolveOptions& options);
 // (a vertex normal or an interpolated normal of length 0, a value that is not finite).
 Derivation solve(const Problem& problem, const SolveOptions& options = {});
 
-// The step id an answer or a "checking" entry stands for: "flat", "gouraud" and "phong"
-// alone mean that technique's final intensity; any other is itself. Empty when it names no
+// The step id an answer or a "checking" entry stands for: "flat", "gouraud", "phong" and
+// "lighting" alone mean that technique's final intensity; any other is itself. Empty when it names no
 // step of d.
 std::string resolve_step_id(const std::string& written, const Derivation& d, const std::string& point_name);
 

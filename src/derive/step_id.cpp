@@ -41,7 +41,9 @@ const char* kind_name(const StepId& id) {
 // What the kind is, in a report's words.
 const char* kind_words(const StepId& id) {
   switch (id.kind) {
-    case Kind::N: return id.place == Place::EdgePoint || id.place == Place::Point ? "interpolated normal" : "normal";
+    case Kind::N:  // a single point's own normal is given, not interpolated
+      return id.technique != Technique::Given && (id.place == Place::EdgePoint || id.place == Place::Point)
+                 ? "interpolated normal" : "normal";
     case Kind::Nhat: return "unit normal";
     case Kind::NdotL: return "cosine between normal and light";
     case Kind::R: return "reflected ray";
@@ -66,6 +68,7 @@ const char* technique_words(Technique t) {
     case Technique::Flat: return "Flat";
     case Technique::Gouraud: return "Gouraud";
     case Technique::Phong: return "Phong";
+    case Technique::Lighting: return "Lighting";
   }
   return "";
 }
