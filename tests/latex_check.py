@@ -13,7 +13,8 @@ pdflatex, pdftotext and xmllint). Usage: latex_check.py CHECK SHADESTEP [ARGS...
       precision may appear in --part statement (Markdown and LaTeX, with the problem's
       statement and with one composed from the data).
   svg SHADESTEP PROBLEM        --figures writes an SVG that xmllint accepts, and the Markdown
-      links it by a path relative to the Markdown file.
+      links it by a path relative to the Markdown file; for a single point (no polygon) it
+      writes none and links none.
   template SHADESTEP FRAME PROBLEM   a lecturer's own frame (--template) with its preamble
       and header typesets cleanly around the problem, and the header shows.
   pdf-failure SHADESTEP PROBLEM   a LaTeX error, or no pdflatex, exits 2 with one line naming
@@ -165,9 +166,9 @@ def shown_numbers(binary, problem):
     for value in derivation["results"].values():  # a number, or a colour [r, g, b]
         numbers |= {f"{v:.{decimals}f}" for v in (value if isinstance(value, list) else [value])}
     for s in derivation["steps"]:
-        if re.fullmatch(r"gouraud\.I_[^.]*", s["id"]):
+        if re.fullmatch(r"gouraud\.I_[^.]*|lighting\.(ambient|diffuse|specular)_[^.]*", s["id"]):
             numbers |= set(re.findall(r"-?[0-9]+\.[0-9]+", s["shown"]))
-    if len(numbers) < 3:
+    if len(numbers) < (1 if "lighting" in derivation["results"] else 3):  # a single point has one result
         fail(f"expected results and vertex intensities, found {sorted(numbers)}")
     return numbers
 
@@ -192,6 +193,12 @@ def check_statement_numbers(binary, problem):
     print(f"ok: none of {sorted(numbers)} appears in the statement")
 
 
+def single_point(problem):
+    """Whether the problem asks for the light at a single point (a point with a normal)."""
+    with open(problem, encoding="utf-8") as f:
+        return "normal" in json.load(f)["point"]
+
+
 def check_svg(binary, problem):
     stem = os.path.splitext(os.path.basename(problem))[0]
     with tempfile.TemporaryDirectory() as folder:
@@ -202,6 +209,13 @@ def check_svg(binary, problem):
         if proc.returncode != 0:
             fail(f"solve --figures exited {proc.returncode}: {proc.stderr.strip()}")
         svg = os.path.join(figures, stem + ".svg")
+        if single_point(problem):
+            with open(out, encoding="utf-8") as f:
+                markdown = f.read()
+            if os.path.exists(svg) or "![" in markdown or ".svg" in markdown:
+                fail("a single point has no polygon to draw, yet a figure was written or linked")
+            print("ok: a single point has no figure")
+            return
         lint = run(["xmllint", "--noout", svg])
         if lint.returncode != 0:
             fail(f"xmllint rejects {svg}: {lint.stderr.strip()}")

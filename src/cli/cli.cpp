@@ -142,8 +142,13 @@ int run_solve(SolveArgs a, std::ostream& out) {
   std::vector<DocumentProblem> entries;
   for (size_t i = 0; i < problems.size(); ++i) {
     std::string figure;
-    if (a.format == Format::Tex) figure = figure_tikz(figure_layout(problems[i]));
-    else if (!svgs.empty()) figure = markdown_figure(problems[i], relative_link(svgs[i], a.output));
+    if (!has_figure(problems[i])) {
+      // a single point: nothing to draw, and no SVG to link
+    } else if (a.format == Format::Tex) {
+      figure = figure_tikz(figure_layout(problems[i]));
+    } else if (!svgs.empty()) {
+      figure = markdown_figure(problems[i], relative_link(svgs[i], a.output));
+    }
     entries.push_back({&problems[i], &derivations[i], figure});
   }
   DocumentOptions document;
@@ -165,7 +170,7 @@ int run_solve(SolveArgs a, std::ostream& out) {
       fs::create_directories(a.figures, ec);
       if (ec) throw InputError(a.figures, "", "cannot create the folder for the figures: " + ec.message());
       for (size_t i = 0; i < problems.size(); ++i) {
-        write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
+        if (has_figure(problems[i])) write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
       }
     } catch (const InputError&) {
       if (to_file) fs::remove(a.output);

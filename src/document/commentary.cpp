@@ -8,11 +8,13 @@ std::string technique_heading(Technique t) {
     case Technique::Flat: return "Flat shading";
     case Technique::Gouraud: return "Gouraud shading";
     case Technique::Phong: return "Phong shading";
+    case Technique::Lighting: return "Lighting at a point";
   }
   return "";
 }
 
 std::string technique_phrase(Technique t) {
+  if (t == Technique::Lighting) return "the illumination model";
   return t == Technique::Flat ? "flat shading" : technique_heading(t);
 }
 
@@ -31,6 +33,8 @@ std::string technique_intro(Technique t) {
       return "Phong shading (normal-vector interpolation) interpolates the vertex normals instead of the "
              "intensities, along the edges and then along the scan line, and applies the illumination model "
              "at the point itself.";
+    case Technique::Lighting:
+      return "The illumination model is applied at the point itself, with the unit normal there.";
   }
   return "";
 }
@@ -51,9 +55,18 @@ std::string technique_drawback(Technique t) {
       return "Phong shading catches highlights inside polygons and greatly reduces Mach bands, at the price "
              "of considerably more calculation: a normal to interpolate and renormalise, and the whole "
              "illumination model, at every point.";
+    case Technique::Lighting: return "";
   }
   return "";
 }
 
+std::string lighting_heading(const Problem& p) { return "The light at " + p.point.name; }
+
+std::string lighting_intro(const Problem& p) {
+  const bool several = p.lights.size() > 1;
+  const std::string reflected = p.has_specular() ? "diffuse and specular reflection" : "diffuse reflection";
+  return "The illumination model is applied at " + p.point.name + ", with the unit normal there: the ambient "
+         "light, and the " + reflected + " of " + (several ? "each light" : "the light") + ".";
+}
 
 }  // namespace shadestep

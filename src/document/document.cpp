@@ -42,8 +42,11 @@ nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFo
   doc["results"] = nlohmann::json::array();
   for (Technique t : p.techniques) {
     const std::string name = technique_name(t);
-    nlohmann::json section{{"technique", name}, {"heading", f.text(technique_heading(t))},
-                           {"intro", f.text(technique_intro(t))}, {"drawback", f.text(technique_drawback(t))}};
+    const bool point = t == Technique::Lighting;  // a single point: no technique of shading
+    const std::string heading = point ? lighting_heading(p) : technique_heading(t);
+    nlohmann::json section{{"technique", name}, {"heading", f.text(heading)},
+                           {"intro", f.text(point ? lighting_intro(p) : technique_intro(t))}};
+    if (!point) section["drawback"] = f.text(technique_drawback(t));  // a template skips it when absent
     section["steps"] = nlohmann::json::array();
     number = 0;
     for (const auto& s : d.steps()) {
@@ -53,7 +56,7 @@ nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFo
     const std::string value = d.display(d.quantity(*d.result(t)).value);
     section["result"] = rich("By " + technique_phrase(t) + ", " + math(I_P + " = " + value) + ".");
     doc["sections"].push_back(section);
-    doc["results"].push_back({{"technique", f.text(technique_heading(t))}, {"value", value}});
+    doc["results"].push_back({{"technique", f.text(heading)}, {"value", value}});
   }
   doc["result_symbol"] = f.inline_math(I_P);
   return doc;

@@ -44,7 +44,7 @@ struct DocumentProblem {
 //   title, statement (the spec's, else composed from the data), statement_composed,
 //   given[], precision, given_steps[],
 //   sections[]{technique, heading, intro, steps[]{id, number, title, equation, remarks[]},
-//              result, drawback}, results[]{technique, value}, result_symbol.
+//              result, drawback (absent for a single point)}, results[]{technique, value}, result_symbol.
 nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFormat& f);
 
 // The template data of a whole document: title, course, date, set (several problems),

@@ -55,6 +55,10 @@ std::string describe_precision(const Problem& p) {
 
 std::vector<std::string> describe_given(const Problem& p) {
   std::vector<std::string> out;
+  if (p.single_point()) {
+    out.push_back(fmt::format("At the point {} the surface has the normal {}.", p.point.name,
+                              math(named_symbol("N", p.point.name) + " = " + given_vector(*p.point.normal))));
+  }
   for (const auto& f : p.faces) {
     const std::string N = named_symbol("N", f.name);
     switch (f.given) {
@@ -109,6 +113,7 @@ std::vector<std::string> describe_given(const Problem& p) {
     out.push_back("Intensities and coefficients in brackets are given per channel, (red, green, blue); a single "
                   "number applies to all three.");
   }
+  if (p.single_point()) return out;  // no polygon, so no scan line
   const auto& [Q, R] = p.point.edges;
   const std::string& P = p.point.name;
   auto ratio = [](const std::string& symbol, const std::string& a, const std::string& b, const std::string& c,
@@ -123,7 +128,31 @@ std::vector<std::string> describe_given(const Problem& p) {
   return out;
 }
 
+namespace {
+
+// The question about a single point: its data, the specular convention, and what to
+// calculate; nothing to interpolate.
+std::string compose_point_statement(const Problem& p) {
+  std::string s;
+  for (const auto& sentence : describe_given(p)) s += (s.empty() ? "" : " ") + sentence;
+  if (p.specular == Specular::Blinn) {
+    s += " Take the specular term by Blinn's halfway vector, " + math("(\\hat{N} \\cdot \\hat{H})^{n}") + " with " +
+         math("\\hat{H} = \\frac{\\hat{L} + \\hat{V}}{\\left|\\hat{L} + \\hat{V}\\right|}") + ".";
+  } else if (p.specular == Specular::None) {
+    s += " There is no specular term: the light is ambient and diffuse only.";
+  }
+  if (p.components) {
+    s += p.specular == Specular::None ? " Give the ambient and diffuse parts of the intensity as well as their sum."
+                                      : " Give the ambient, diffuse and specular parts of the intensity as well as their sum.";
+  }
+  return s + fmt::format(" Calculate the intensity at {} by the illumination model, to {} decimal place{}.", p.point.name,
+                         p.decimals, p.decimals == 1 ? "" : "s");
+}
+
+}  // namespace
+
 std::string compose_statement(const Problem& p) {
+  if (p.single_point()) return compose_point_statement(p);
   std::string s;
   for (const auto& sentence : describe_given(p)) s += (s.empty() ? "" : " ") + sentence;
   const bool averaged = std::any_of(p.vertices.begin(), p.vertices.end(), [](const Vertex& v) { return !v.normal; });

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "text/latex.h"
 
@@ -166,6 +167,7 @@ std::string xml_escape(const std::string& s) {
 }  // namespace
 
 FigureLayout figure_layout(const Problem& p) {
+  if (!has_figure(p)) throw std::logic_error("a single point has no polygon to draw");
   const EdgePoint& e1 = p.point.edges[0];
   const EdgePoint& e2 = p.point.edges[1];
   FigureLayout f;

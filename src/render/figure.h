@@ -32,6 +32,9 @@ struct FigureLayout {
   std::vector<FigureLabel> labels;   // one per distinct position; none overlaps another or a point
 };
 
+// Whether the problem has a figure: a single point lies on no polygon, so it has none.
+inline bool has_figure(const Problem& p) { return !p.single_point(); }
+
 // Lays the figure out. When the edges share a vertex S (AB and BC) the polygon is the
 // triangle, with S at the top and the other two vertices placed so that QR is horizontal,
 // as a scan line is; when they share none (AB and CD) it is the quadrilateral A B D C.
