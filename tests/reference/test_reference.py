@@ -494,13 +494,15 @@ class MistakesTest(unittest.TestCase):
 class DraftsTest(unittest.TestCase):
     """Every draft exercise in problems/drafts/ solves under every convention and mistake, and
     gives the published values recorded in problems/drafts/published.json (only those it agrees
-    with; problems/drafts/SOURCES.md has the rest and why).  A key is a step id or a technique."""
+    with; problems/drafts/SOURCES.md has the rest and why).  A key is a step id or a technique.
+    A draft that has joined problems/ keeps its published values there, under its new name."""
 
     def test_drafts(self):
         published = load(os.path.join(ROOT, "problems", "drafts", "published.json"))
         drafts = [p for p in problem_files("problems/drafts") if not p.endswith("published.json")]
         self.assertGreaterEqual(len(drafts), 6)
-        for path in drafts:
+        joined = [p for p in problem_files("problems") if os.path.basename(p) in published]
+        for path in drafts + joined:
             name = os.path.basename(path)
             spec = load(path)
             self.assertTrue(ref.uses_issue8(spec), name)
@@ -512,7 +514,7 @@ class DraftsTest(unittest.TestCase):
                 got = out["results"][key] if key in out["results"] else out["steps"][key]
                 with self.subTest(draft=name, key=key):
                     self.assertTrue(close(got, want, 5e-4), (got, want))
-        self.assertTrue(set(published) <= {os.path.basename(p) for p in drafts})
+        self.assertTrue(set(published) <= {os.path.basename(p) for p in drafts + joined})
 
 
 if __name__ == "__main__":
