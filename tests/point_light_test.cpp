@@ -168,3 +168,20 @@ TEST_CASE("point lights, eye positions and attenuation: bad inputs", "[point-lig
   negative["attenuation"] = {{"a0", 1}, {"a1", -1}, {"a2", 1}};
   CHECK(parse_error(negative) == "t.json: /attenuation/a1: expected a number ≥ 0, got -1");
 }
+
+TEST_CASE("a single point under a point light needs its position; a point on a polygon may not have one",
+          "[point-light][errors]") {
+  // The probe of problems/sphere-probe-blinn-falloff.json: light 5 above P, f = 1/5² = 0.04.
+  json j = json::parse(R"({"title": "t", "point": {"name": "P", "normal": [0, 0, 2], "position": [1, 1, 0]},
+    "lights": [{"position": [1, 1, 5], "intensity": 100}], "ambient": 1, "eye": [1, 1, 9],
+    "material": {"ka": 0.1, "kd": 0.5, "ks": 0.5, "n": 32}, "attenuation": {"a0": 0, "a1": 0, "a2": 1}})");
+  const Derivation d = solve(parse(j));
+  CHECK(value_of(d, "lighting.f_P") == Approx(0.04).margin(1e-15));
+  CHECK(value_of(d, "lighting.I_P") == Approx(0.1 + 0.04 * 100 * (0.5 + 0.5)).margin(1e-12));  // 4.1
+  j["point"].erase("position");
+  CHECK(parse_error(j) == "t.json: /point: point \"P\" has no \"position\"; it is needed because the problem has a point light");
+  json polygon = placed();
+  polygon["point"]["position"] = {1, 1, 0};
+  CHECK(parse_error(polygon) ==
+        "t.json: /point/position: a point on a polygon is placed by its ratios; give the vertices their positions instead");
+}

@@ -130,8 +130,13 @@ std::string render(const SolveArgs& a, const std::vector<Problem>& problems, con
   std::vector<DocumentProblem> entries;
   for (size_t i = 0; i < problems.size(); ++i) {
     std::string figure;
-    if (a.format == Format::Tex) figure = figure_tikz(figure_layout(problems[i]));
-    else if (!svgs.empty()) figure = markdown_figure(problems[i], relative_link(svgs[i], output));
+    if (!has_figure(problems[i])) {
+      // a single point: nothing to draw, and no SVG to link
+    } else if (a.format == Format::Tex) {
+      figure = figure_tikz(figure_layout(problems[i]));
+    } else if (!svgs.empty()) {
+      figure = markdown_figure(problems[i], relative_link(svgs[i], output));
+    }
     entries.push_back({&problems[i], &derivations[i], figure});
   }
   DocumentOptions document;
@@ -165,7 +170,9 @@ int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err
       std::vector<Derivation> derivations;
       const std::vector<Problem> problems{load_and_solve(a.files[i], options, derivations)};
       const std::vector<std::string> svg = svgs.empty() ? svgs : std::vector<std::string>{svgs[i]};
-      if (!svg.empty()) write_file_atomically(svg[0], figure_svg(figure_layout(problems[0])), inputs);
+      if (!svg.empty() && has_figure(problems[0])) {
+        write_file_atomically(svg[0], figure_svg(figure_layout(problems[0])), inputs);
+      }
       write_file_atomically(outputs[i], render(a, problems, derivations, svg, outputs[i]), inputs);
     } catch (const InputError& e) {
       err << e.what() << "\n";
@@ -220,7 +227,7 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
     try {
       create_folder(a.figures, "figures");
       for (size_t i = 0; i < problems.size(); ++i) {
-        write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
+        if (has_figure(problems[i])) write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
       }
     } catch (const InputError&) {
       if (to_file) fs::remove(a.output);

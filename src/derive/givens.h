@@ -25,7 +25,7 @@ struct Givens {
   bool specular = true;              // a specular term, not zero in every channel
   bool blinn = false;                // the specular term by Blinn's halfway vector
 
-  // The position of vertex `name`, or 0 when the problem needs none.
+  // The position of vertex `name` (or of the single point), or 0 when the problem needs none.
   QuantityId position_of(const std::string& name) const {
     const auto it = position.find(name);
     return it == position.end() ? 0 : it->second;

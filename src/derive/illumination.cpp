@@ -56,6 +56,7 @@ void require_apart(DerivationBuilder& b, const Problem& p, QuantityId v, const s
 QuantityId illuminate(DerivationBuilder& b, const Problem& p, const Givens& g, const LitPoint& at,
                       const std::string& title) {
   ExprPool& e = b.e();
+  if (!at.position && !p.needs_positions().empty()) throw std::logic_error("no position for the point " + at.label);
   auto id = [&](Kind kind, int light) { return StepId{at.technique, kind, at.place, at.label, light}; };
   const std::string point = latex_name(at.label);
   // With components, each term of the model is a step of its own and the intensity their sum.

@@ -8,6 +8,7 @@
 
 #include "derive/flat.h"
 #include "derive/gouraud.h"
+#include "derive/lighting.h"
 #include "derive/phong.h"
 #include "derive/givens.h"
 #include "derive/vertex_normals.h"
@@ -67,8 +68,16 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
           b.given({Technique::Given, Kind::N, Place::Vertex, v.name}, named_symbol("N", v.name), Value::vector(*v.normal));
     }
   }
-  const bool positions = !p.needs_positions().empty();
-  if (positions) {
+  if (p.single_point()) {
+    const std::string& P = p.point.name;
+    g.normal[P] = b.given({Technique::Given, Kind::N, Place::Point, P}, named_symbol("N", P),
+                          Value::vector(*p.point.normal));
+  }
+  if (!p.needs_positions().empty()) {
+    if (p.single_point()) {
+      g.position[p.point.name] = b.given({Technique::Given, Kind::Pos, Place::Point, p.point.name},
+                                         q::position_symbol(latex_name(p.point.name)), Value::vector(*p.point.position));
+    }
     for (const auto& name : p.edge_vertices()) {
       g.position[name] = b.given({Technique::Given, Kind::Pos, Place::Vertex, name},
                                  q::position_symbol(latex_name(name)), Value::vector(*p.vertex(name).position));
@@ -101,9 +110,11 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
     g.a1 = given(b, Kind::a1, "a_1", Value::number(p.attenuation.a1));
     g.a2 = given(b, Kind::a2, "a_2", Value::number(p.attenuation.a2));
   }
-  g.u = given(b, Kind::u, "u", Value::number(p.point.edges[0].ratio));
-  g.w = given(b, Kind::w, "w", Value::number(p.point.edges[1].ratio));
-  g.t = given(b, Kind::t, "t", Value::number(p.point.span_ratio));
+  if (!p.single_point()) {  // the ratios place the point on a polygon
+    g.u = given(b, Kind::u, "u", Value::number(p.point.edges[0].ratio));
+    g.w = given(b, Kind::w, "w", Value::number(p.point.edges[1].ratio));
+    g.t = given(b, Kind::t, "t", Value::number(p.point.span_ratio));
+  }
 
   for (size_t k = 0; k < p.lights.size(); ++k) {
     if (!p.lights[k].at_infinity()) {  // its direction depends on the point: found there
@@ -147,6 +158,7 @@ Derivation solve(const Problem& problem, const SolveOptions& options) {
       case Technique::Flat: b.result(t, shade_flat(b, p, g)); break;
       case Technique::Gouraud: b.result(t, shade_gouraud(b, p, g)); break;
       case Technique::Phong: b.result(t, shade_phong(b, p, g)); break;
+      case Technique::Lighting: b.result(t, shade_lighting(b, p, g)); break;
       case Technique::Given: break;
     }
   }
@@ -164,7 +176,9 @@ Derivation solve(const Problem& problem, const SolveOptions& options) {
 
 std::string resolve_step_id(const std::string& written, const Derivation& d, const std::string& point_name) {
   std::string id = written;
-  if (written == "flat" || written == "gouraud" || written == "phong") id = written + ".I_" + point_name;
+  if (written == "flat" || written == "gouraud" || written == "phong" || written == "lighting") {
+    id = written + ".I_" + point_name;
+  }
   return d.find_step(id) ? id : "";
 }
 
