@@ -182,27 +182,27 @@ TEST_CASE("numbers keep their digits, with a leading zero and the exponent types
 
 TEST_CASE("a malformed expression says what was expected and where", "[exact]") {
   CHECK(error_of("2+") == "expected a number or \"(\" at the end");
-  CHECK(error_of("2+*3") == "expected a number or \"(\" at 3, got \"*\"");
-  CHECK(error_of("(1") == "expected \")\" at the end, to close the \"(\" at 1");
-  CHECK(error_of("sqrt(2") == "expected \")\" at the end, to close the \"(\" at 5");
-  CHECK(error_of("1)") == "unmatched \")\" at 2");
-  CHECK(error_of("()") == "expected a number or \"(\" at 2, got \")\"");
+  CHECK(error_of("2+*3") == "expected a number or \"(\" at character 3, got \"*\"");
+  CHECK(error_of("(1") == "expected \")\" at the end, to close the \"(\" at character 1");
+  CHECK(error_of("sqrt(2") == "expected \")\" at the end, to close the \"(\" at character 5");
+  CHECK(error_of("1)") == "unmatched \")\" at character 2");
+  CHECK(error_of("()") == "expected a number or \"(\" at character 2, got \")\"");
   CHECK(error_of("") == "empty expression");
   CHECK(error_of("  ") == "empty expression");
-  CHECK(error_of("3 % 2") == "expected an operator at 3, got \"%\"");
-  CHECK(error_of("(1 % 2)") == "expected an operator or \")\" at 4, got \"%\"");
-  CHECK(error_of("cos 60") == "expected \"(\" after \"cos\" at 5, got \"60\"");
+  CHECK(error_of("3 % 2") == "expected an operator at character 3, got \"%\"");
+  CHECK(error_of("(1 % 2)") == "expected an operator or \")\" at character 4, got \"%\"");
+  CHECK(error_of("cos 60") == "expected \"(\" after \"cos\" at character 5, got \"60\"");
   CHECK(error_of("sqrt") == "expected \"(\" after \"sqrt\" at the end");
-  CHECK(error_of("1\x01") == "expected an operator at 2, got \"\\x01\"");
-  CHECK(error_of("\xff") == "expected a number or \"(\" at 1, got \"\\xff\"");
+  CHECK(error_of("1\x01") == "expected an operator at character 2, got \"\\x01\"");
+  CHECK(error_of("\xff") == "expected a number or \"(\" at character 1, got \"\\xFF\"");
 }
 
 TEST_CASE("a product needs its star", "[exact]") {
-  CHECK(error_of("2 pi") == "expected an operator at 3, got \"pi\" (write \"*\" for a product)");
-  CHECK(error_of("2pi") == "expected an operator at 2, got \"pi\" (write \"*\" for a product)");
-  CHECK(error_of("2(3)") == "expected an operator at 2, got \"(\" (write \"*\" for a product)");
+  CHECK(error_of("2 pi") == "expected an operator at character 3, got \"pi\" (write \"*\" for a product)");
+  CHECK(error_of("2pi") == "expected an operator at character 2, got \"pi\" (write \"*\" for a product)");
+  CHECK(error_of("2(3)") == "expected an operator at character 2, got \"(\" (write \"*\" for a product)");
   CHECK(error_of("(1 2)") ==
-        "expected an operator or \")\" at 4, got \"2\" (write \"*\" for a product)");
+        "expected an operator or \")\" at character 4, got \"2\" (write \"*\" for a product)");
 }
 
 TEST_CASE("an unknown name is named, with the known one it is closest to", "[exact]") {
@@ -217,19 +217,19 @@ TEST_CASE("an unknown name is named, with the known one it is closest to", "[exa
 }
 
 TEST_CASE("a number is decimal digits only", "[exact]") {
-  CHECK(error_of("0x10") == "expected a decimal number at 1, got \"0x10\"");
-  CHECK(error_of("2e") == "expected a decimal number at 1, got \"2e\"");
-  CHECK(error_of("1+60degrees") == "expected a decimal number at 3, got \"60degrees\"");
+  CHECK(error_of("0x10") == "expected a decimal number at character 1, got \"0x10\"");
+  CHECK(error_of("2e") == "expected a decimal number at character 1, got \"2e\"");
+  CHECK(error_of("1+60degrees") == "expected a decimal number at character 3, got \"60degrees\"");
 }
 
 TEST_CASE("degrees are allowed only after the angle of sin, cos or tan", "[exact]") {
   const std::string hint = " (an angle in degrees goes inside sin, cos or tan)";
-  CHECK(error_of("2 deg") == "expected an operator at 3, got \"deg\"" + hint);
-  CHECK(error_of("60°") == "expected an operator at 3, got \"°\"" + hint);
-  CHECK(error_of("cos(60)deg") == "expected an operator at 8, got \"deg\"" + hint);
-  CHECK(error_of("deg") == "expected a number or \"(\" at 1, got \"deg\"" + hint);
-  CHECK(error_of("sqrt(4 deg)") == "expected an operator or \")\" at 8, got \"deg\"" + hint);
-  CHECK(error_of("cos(60 deg + 1)") == "expected \")\" at 12, got \"+\"");
+  CHECK(error_of("2 deg") == "expected an operator at character 3, got \"deg\"" + hint);
+  CHECK(error_of("60°") == "expected an operator at character 3, got \"°\"" + hint);
+  CHECK(error_of("cos(60)deg") == "expected an operator at character 8, got \"deg\"" + hint);
+  CHECK(error_of("deg") == "expected a number or \"(\" at character 1, got \"deg\"" + hint);
+  CHECK(error_of("sqrt(4 deg)") == "expected an operator or \")\" at character 8, got \"deg\"" + hint);
+  CHECK(error_of("cos(60 deg + 1)") == "expected \")\" at character 12, got \"+\"");
 }
 
 TEST_CASE("division by zero, roots of negatives and infinite tangents are errors", "[exact]") {
@@ -265,12 +265,12 @@ TEST_CASE("an expression is at most 200 characters long", "[exact]") {
 TEST_CASE("an expression nests at most 32 deep", "[exact]") {
   auto nested = [](int depth) { return std::string(depth, '(') + "1" + std::string(depth, ')'); };
   CHECK(value_of(nested(32)) == 1);
-  CHECK(error_of(nested(33)) == "nested more than 32 levels deep at 33");
+  CHECK(error_of(nested(33)) == "nested more than 32 levels deep at character 33");
   CHECK(value_of(std::string(32, '-') + "1") == 1);
-  CHECK(error_of(std::string(33, '-') + "1") == "nested more than 32 levels deep at 33");
+  CHECK(error_of(std::string(33, '-') + "1") == "nested more than 32 levels deep at character 33");
   std::string tower = "1";
   for (int i = 0; i < 33; ++i) tower = "1^" + tower;
-  CHECK(error_of(tower) == "nested more than 32 levels deep at 66");
+  CHECK(error_of(tower) == "nested more than 32 levels deep at character 66");
 }
 
 TEST_CASE("an error's position is a byte offset, its message counts characters", "[exact]") {
@@ -281,7 +281,7 @@ TEST_CASE("an error's position is a byte offset, its message counts characters",
   } catch (const ExpressionError& e) {
     CHECK(e.position == 6);
     CHECK(std::string(e.what()) ==
-          "expected an operator at 5, got \"π\" (write \"*\" for a product)");
+          "expected an operator at character 5, got \"π\" (write \"*\" for a product)");
   }
   try {
     parse_exact_number("2+");

@@ -43,7 +43,7 @@ std::string quote(std::string_view piece) {
     if (c == '"' || c == '\\') {
       out += '\\', out += c;
     } else if (n == 0 || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+      out += fmt::format("\\x{:02X}", static_cast<unsigned char>(c));  // as text/quote.h writes it
     } else {
       out += piece.substr(i, n);
       i += n;
@@ -189,10 +189,10 @@ class Parser {
   std::string column(size_t offset) const {
     size_t n = 1;
     for (size_t i = 0; i < offset; ++i) n += !is_continuation(text_[i]);
-    return std::to_string(n);
+    return "character " + std::to_string(n);
   }
 
-  // "expected WHAT at 4, got "x"" or "expected WHAT at the end", with a hint for the usual slips.
+  // "expected WHAT at character 4, got "x"" or "expected WHAT at the end", with a hint for the usual slips.
   [[noreturn]] void fail_expected(std::string_view what, bool after_operand) const {
     if (token_.kind == Token::End) {
       throw ExpressionError(token_.begin, fmt::format("expected {} at the end", what));

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -25,7 +26,7 @@ struct ExactNumber {
 };
 
 // Why a text is not an exact number. what() is a short lower-case message that names the
-// place as the 1-based character it starts at ("expected a number or \"(\" at 4"), or
+// place as the 1-based character it starts at ("expected a number or \"(\" at character 4"), or
 // "at the end"; the caller adds the file and the JSON pointer.
 struct ExpressionError : std::runtime_error {
   ExpressionError(size_t position, const std::string& message)
@@ -44,5 +45,15 @@ ExactNumber parse_exact_number(std::string_view text);
 // Whether text is just a decimal number ("0.5", "-2", " 3 "), which Given prints as it
 // stands, with no " = value" after it. An exponent (1e-3) makes it an expression.
 bool is_plain_decimal(std::string_view text);
+
+// A number a problem file gave as a string: its value and LaTeX, and whether it is just a
+// decimal ("0.5"), which Given prints as it stands.
+struct WrittenNumber {
+  ExactNumber exact;
+  bool plain = false;
+};
+
+// The numbers a problem file gave as strings, by JSON pointer ("/lights/0/direction/1").
+using WrittenNumbers = std::map<std::string, WrittenNumber>;
 
 }  // namespace shadestep
