@@ -50,10 +50,13 @@ TEST_CASE("techniques are solved in the order flat, Gouraud, Phong", "[spec]") {
   CHECK(p.techniques[1] == Technique::Phong);
 }
 
-TEST_CASE("a number given as a string is rejected with its pointer", "[spec][errors]") {
+TEST_CASE("a string that is no expression, or a value that is no number, is rejected with its pointer", "[spec][errors]") {
   json j = simple_problem();
-  j["material"]["ks"] = "0.8";
-  CHECK(parse_error(j) == "t.json: /material/ks: expected a number ≥ 0 or a colour [r, g, b] of numbers ≥ 0, got \"0.8\"");
+  j["material"]["ks"] = "high";
+  CHECK(parse_error(j) == "t.json: /material/ks: \"high\": unknown name \"high\"");
+  json truth = simple_problem();
+  truth["material"]["ks"] = true;
+  CHECK(parse_error(truth) == "t.json: /material/ks: expected a number ≥ 0 or a colour [r, g, b] of numbers ≥ 0, got true");
 }
 
 TEST_CASE("an unknown key fails with a did-you-mean", "[spec][errors]") {
@@ -97,9 +100,12 @@ TEST_CASE("vectors and planes need the right count of numbers", "[spec][errors]"
   json plane = simple_problem();
   plane["faces"][0] = {{"name", "1"}, {"plane", {0, 0, 2}}};
   CHECK(parse_error(plane) == "t.json: /faces/0/plane: expected 4 numbers, got [0, 0, 2]");
-  json text = simple_problem();
-  text["viewer"] = {1, "1", 1};
-  CHECK(parse_error(text) == "t.json: /viewer: expected 3 numbers, got [1, \"1\", 1]");
+  json truth = simple_problem();
+  truth["viewer"] = {1, true, 1};
+  CHECK(parse_error(truth) == "t.json: /viewer: expected 3 numbers, got [1, true, 1]");
+  json nested = simple_problem();
+  nested["viewer"] = {1, {1}, 1};
+  CHECK(parse_error(nested) == "t.json: /viewer: expected 3 numbers, got [1, [1], 1]");
 }
 
 TEST_CASE("a face by vertices needs three points that enclose an area", "[spec][errors]") {
@@ -175,10 +181,13 @@ TEST_CASE("a key or a value from the file is quoted on one line, escapes shown",
   CHECK(parse_error(ansi) == "t.json: /material/\\x1B[31mred: unknown key \"\\x1B[31mred\"");
   json value = simple_problem();
   value["material"]["ks"] = "\x1b[2J";
-  CHECK(parse_error(value) == "t.json: /material/ks: expected a number ≥ 0 or a colour [r, g, b] of numbers ≥ 0, got \"\\x1B[2J\"");
+  CHECK(parse_error(value) == "t.json: /material/ks: \"\\x1B[2J\": expected a number or \"(\" at character 1, got \"\\x1B\"");
   json in_array = simple_problem();
   in_array["viewer"] = {1, "a\nb", 1};
-  CHECK(parse_error(in_array) == "t.json: /viewer: expected 3 numbers, got [1, \"a\\nb\", 1]");
+  CHECK(parse_error(in_array) == "t.json: /viewer/1: \"a\\nb\": unknown name \"a\"");
+  json not_number = simple_problem();
+  not_number["viewer"] = {1, {{"a\nb", 1}}, 1};
+  CHECK(parse_error(not_number) == "t.json: /viewer: expected 3 numbers, got [1, {\"a\\nb\": 1}, 1]");
   json choice = simple_problem();
   choice["conventions"] = {{"weights", "not\x1b" "es"}};  // 1 from "notes": drop the escape
   CHECK(parse_error(choice) ==
@@ -186,7 +195,7 @@ TEST_CASE("a key or a value from the file is quoted on one line, escapes shown",
   json reference = simple_problem();
   reference["vertices"][1]["faces"] = {"\r"};
   CHECK(parse_error(reference) == "t.json: /vertices/1/faces/0: no face is named \"\\r\" (did you mean \"1\"?)");
-  for (const json& j : {newline, ansi, value, in_array, choice, reference}) {
+  for (const json& j : {newline, ansi, value, in_array, not_number, choice, reference}) {
     const std::string e = parse_error(j);
     CHECK(e.find('\n') == std::string::npos);
     CHECK(e.find('\x1b') == std::string::npos);
@@ -206,7 +215,7 @@ TEST_CASE("a long key or value is quoted to 64 characters, cut between character
   CHECK(parse_error(name) == "t.json: /vertices/1/faces/0: no face is named \"" + accents.substr(0, 128) + "…\"");
   json value = simple_problem();
   value["ambient"] = accents;
-  CHECK(parse_error(value) == "t.json: /ambient: expected a number ≥ 0 or a colour [r, g, b] of numbers ≥ 0, got \"" + accents.substr(0, 128) + "…\"");
+  CHECK(parse_error(value) == "t.json: /ambient: \"" + accents.substr(0, 128) + "…\": expected a number or \"(\" at character 1, got \"é\"");
 }
 
 TEST_CASE("duplicate names are rejected", "[spec][errors]") {

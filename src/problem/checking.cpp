@@ -96,7 +96,9 @@ Tolerance parse_tolerance(const std::string& text, int default_decimals, const s
 
 
 
-Checking parse_checking(const JsonReader& c, int decimals) {
+Checking parse_checking(const JsonReader& checking, int decimals) {
+  // Tolerances, marks and credit are plain numbers: a marking rule is not an exercise's datum.
+  const JsonReader c = checking.plain();
   c.require_object({"tolerance", "required", "weights", "follow_through_credit"});
   Checking out;
   if (c.has("tolerance")) {

@@ -52,6 +52,7 @@ struct Checking {
 
 // Reads {"tolerance", "required", "weights", "follow_through_credit"}; InputError on any
 // wrong shape or value, with its pointer. decimals is the problem's, for "rounding" alone.
+// Its numbers are JSON numbers, never expressions, whatever reader c is.
 Checking parse_checking(const JsonReader& c, int decimals);
 
 }  // namespace shadestep

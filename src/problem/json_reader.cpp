@@ -12,6 +12,7 @@
 
 #include "problem/error.h"
 #include "problem/suggest.h"
+#include "text/numbers.h"
 #include "text/quote.h"
 #include "text/utf8.h"
 
@@ -193,7 +194,7 @@ void JsonReader::require_object(const std::vector<std::string>& allowed_keys) co
   if (!value_->is_object()) expected("an object");
   for (const auto& [key, member] : value_->items()) {
     if (std::find(allowed_keys.begin(), allowed_keys.end(), key) == allowed_keys.end()) {
-      JsonReader(member, file_, pointer_ + "/" + pointer_token(key))
+      JsonReader(member, file_, pointer_ + "/" + pointer_token(key), written_)
           .fail("unknown key " + quote(key) + did_you_mean(key, allowed_keys));
     }
   }
@@ -207,11 +208,11 @@ JsonReader JsonReader::at(const std::string& key) const {
   if (!value_->is_object()) expected("an object");
   auto it = value_->find(key);
   if (it == value_->end()) fail("missing required key \"" + key + "\"");
-  return JsonReader(*it, file_, pointer_ + "/" + pointer_token(key));
+  return JsonReader(*it, file_, pointer_ + "/" + pointer_token(key), written_);
 }
 
 JsonReader JsonReader::at(size_t index) const {
-  return JsonReader(value_->at(index), file_, pointer_ + "/" + std::to_string(index));
+  return JsonReader(value_->at(index), file_, pointer_ + "/" + std::to_string(index), written_);
 }
 
 size_t JsonReader::array_size(size_t min_size, const std::string& what) const {
@@ -224,26 +225,49 @@ std::string JsonReader::string() const {
   return value_->get<std::string>();
 }
 
+bool JsonReader::holds_number() const {
+  return value_->is_number() || (written_ && value_->is_string());
+}
+
 double JsonReader::number() const {
-  if (!value_->is_number()) expected("a number");
-  const double v = value_->get<double>();
+  if (!holds_number()) expected(written_ ? "a number or an expression" : "a number");
+  double v = 0;
+  if (value_->is_string()) {
+    const std::string& text = value_->get_ref<const std::string&>();
+    try {
+      const ExactNumber exact = parse_exact_number(text);
+      v = exact.value;
+      (*written_)[pointer_] = {exact, is_plain_decimal(text)};
+    } catch (const ExpressionError& e) {
+      fail(quote(text) + ": " + e.what());
+    }
+  } else {
+    v = value_->get<double>();
+  }
+  // An expression's value is checked as a number would be; "1/3" is its own description.
   if (!std::isfinite(v)) expected("a finite number");
   if (std::fabs(v) > kMaxMagnitude) fail(fmt::format("{} is out of range (at most 1e9 in size)", describe_json(*value_)));
   if (v != 0 && std::fabs(v) < kMinMagnitude) expected("0 or a number of magnitude ≥ 1e-9");
   return v;
 }
 
+// "expected WHAT, got VALUE", with the value of an expression: got "cos(120)" = -0.5.
+void JsonReader::out_of_range(const std::string& what, double v) const {
+  fail("expected " + what + ", got " + describe_json(*value_) +
+       (value_->is_string() ? " = " + format_given(v) : std::string()));
+}
+
 double JsonReader::number_at_least(double min, const std::string& what) const {
-  if (!value_->is_number()) expected(what);
+  if (!holds_number()) expected(what);
   const double v = number();
-  if (v < min) expected(what);
+  if (v < min) out_of_range(what, v);
   return v;
 }
 
 double JsonReader::number_between(double min, double max, const std::string& what) const {
-  if (!value_->is_number()) expected(what);
+  if (!holds_number()) expected(what);
   const double v = number();
-  if (v < min || v > max) expected(what);
+  if (v < min || v > max) out_of_range(what, v);
   return v;
 }
 
@@ -260,7 +284,7 @@ std::vector<double> JsonReader::numbers(size_t count) const {
   if (!value_->is_array() || value_->size() != count) expected(what);
   std::vector<double> out;
   for (size_t i = 0; i < count; ++i) {
-    if (!(*value_)[i].is_number()) expected(what);
+    if (!at(i).holds_number()) expected(what);
     out.push_back(at(i).number());
   }
   return out;

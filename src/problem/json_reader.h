@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "math/vec.h"
+#include "problem/exact_number.h"
 
 namespace shadestep {
 
@@ -33,10 +34,13 @@ inline constexpr double kMinMagnitude = 1e-9;
 
 // A position inside a JSON document: the value, its file and its pointer.
 // Its accessors check types and throw an InputError that says where and what.
+// With a table of written numbers, a number may also be given as a string holding an
+// expression ("1/sqrt(3)", see exact_number.h), which is recorded in the table by pointer;
+// without one (answers, the checking rules) numbers are JSON numbers only.
 class JsonReader {
  public:
-  JsonReader(const json& value, std::string file, std::string pointer = "")
-      : value_(&value), file_(std::move(file)), pointer_(std::move(pointer)) {}
+  JsonReader(const json& value, std::string file, std::string pointer = "", WrittenNumbers* written = nullptr)
+      : value_(&value), file_(std::move(file)), pointer_(std::move(pointer)), written_(written) {}
 
   const json& value() const { return *value_; }
   const std::string& file() const { return file_; }
@@ -53,7 +57,13 @@ class JsonReader {
   JsonReader at(size_t index) const;
   size_t array_size(size_t min_size, const std::string& what) const;
 
+  // The same position, where numbers are JSON numbers only.
+  JsonReader plain() const { return JsonReader(*value_, file_, pointer_); }
+
   std::string string() const;
+  // Whether the value is one number() reads: a JSON number, or a string when expressions
+  // are allowed. Whether it is a good one, number() says.
+  bool holds_number() const;
   double number() const;
   double number_at_least(double min, const std::string& what) const;
   double number_between(double min, double max, const std::string& what) const;
@@ -65,8 +75,11 @@ class JsonReader {
   std::string choice(const std::vector<std::string>& choices) const;
 
  private:
+  [[noreturn]] void out_of_range(const std::string& what, double v) const;
+
   const json* value_;
   std::string file_, pointer_;
+  WrittenNumbers* written_;
 };
 
 // A short rendering of a JSON value for error messages ("\"0.8\"", "[1, 2]", "an object"),

@@ -61,6 +61,19 @@ bool Problem::has_specular() const {
   return false;
 }
 
+const WrittenNumber* Problem::written_at(const std::string& pointer) const {
+  const auto it = written.find(pointer);
+  return it == written.end() ? nullptr : &it->second;
+}
+
+bool Problem::has_expression(const std::string& pointer) const {
+  const std::string inside = pointer + "/";
+  for (const auto& [key, number] : written) {
+    if (!number.plain && (key == pointer || key.compare(0, inside.size(), inside) == 0)) return true;
+  }
+  return false;
+}
+
 namespace {
 
 constexpr size_t kMaxNameLength = 32;  // characters (code points), not bytes
@@ -127,7 +140,7 @@ Face read_face(const JsonReader& r) {
 // An intensity or a coefficient: a number ≥ 0, or one per channel, [r, g, b].
 Value intensity(const JsonReader& r) {
   const std::string what = "a number ≥ 0 or a colour [r, g, b] of numbers ≥ 0";
-  if (r.value().is_number()) return Value::number(r.number_at_least(0, what));
+  if (r.holds_number()) return Value::number(r.number_at_least(0, what));
   if (!r.value().is_array() || r.value().size() != 3) r.expected(what);
   Vec3 rgb;
   for (int i = 0; i < 3; ++i) rgb[i] = r.at(static_cast<size_t>(i)).number_at_least(0, what);
@@ -145,11 +158,11 @@ std::vector<JsonReader> items(const JsonReader& r, size_t min_size, const std::s
 }  // namespace
 
 Problem parse_problem(const json& document, const std::string& file) {
-  const JsonReader root(document, file);
+  Problem p;
+  const JsonReader root(document, file, "", &p.written);  // numbers may be written as expressions
   root.require_object({"title", "statement", "faces", "vertices", "lights", "ambient", "viewer",
                        "material", "attenuation", "point", "techniques", "conventions", "components",
                        "precision", "checking"});
-  Problem p;
   p.file = file;
   p.title = root.at("title").string();
   if (root.has("statement")) p.statement = root.at("statement").string();

@@ -10,6 +10,7 @@
 
 #include "problem/checking.h"
 #include "problem/conventions.h"
+#include "problem/exact_number.h"
 #include "math/value.h"
 #include "math/vec.h"
 
@@ -89,6 +90,9 @@ struct Problem {
   int decimals = 2;
   Carry carry = Carry::Exact;
   Checking checking;  // for shadestep check; its step ids are checked by validate_checking
+  // The numbers the file wrote as strings ("1/sqrt(3)"), by JSON pointer, for Given to
+  // print as written; the fields above hold their values.
+  WrittenNumbers written;
 
   const Face& face(const std::string& name) const;
   const Vertex& vertex(const std::string& name) const;
@@ -98,6 +102,11 @@ struct Problem {
   bool colour() const;
   // Whether the illumination model has a specular term (one not zero in every channel).
   bool has_specular() const;
+  // The number at pointer as the file wrote it, if it gave a string there.
+  const WrittenNumber* written_at(const std::string& pointer) const;
+  // Whether the number at pointer, or any number inside it ("/viewer" for its three), was
+  // written as an expression other than a plain decimal.
+  bool has_expression(const std::string& pointer) const;
 };
 
 // Validates and reads a problem; throws InputError naming `file` and the JSON pointer.
