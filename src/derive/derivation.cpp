@@ -67,7 +67,14 @@ RefText Derivation::ref_text(QuantityId id) const {
   // The printed number is always the one carried, rounded for display (a bound student's
   // value included), so that the numbers printed give the result printed.
   const Value& v = q.carried;
-  auto shown = [&](double x) { return q.given || x == 0 ? format_given(x) : format_fixed(x, decimals_); };
+  // A datum written as an expression prints rounded, unless it is a decimal that short (cos 60° is 0.5).
+  auto shown = [&](double x) {
+    if (x == 0 || (q.given && !q.written)) return format_given(x);
+    const std::string exact = format_given(x);
+    const size_t point = exact.find('.');
+    const bool short_decimal = point == std::string::npos || exact.size() - point - 1 <= static_cast<size_t>(decimals_);
+    return q.written && short_decimal ? exact : format_fixed(x, decimals_);
+  };
   RefText t{q.symbol, q.symbol_compound, "", v.is_vector(), false, {}};
   switch (v.kind) {
     case ValueKind::Vector:

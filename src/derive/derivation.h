@@ -26,6 +26,7 @@ struct Quantity {
   std::string symbol;            // LaTeX: "k_a", "I_{A}"
   bool symbol_compound = false;  // a symbol such as \hat{N}\cdot\hat{L}
   bool given = false;            // data from the problem: printed as written, never rounded
+  bool written = false;          // given as an expression (1/sqrt(3)): printed rounded, carried exact
   bool bound = false;            // carries a value from outside (a student's answer)
   Value value;                   // full precision
   Value carried;                 // what later steps use: bound, else rounded under displayed, else value
@@ -104,6 +105,9 @@ class DerivationBuilder {
 
   // Binds a given datum. Its id must be new.
   QuantityId given(StepId id, std::string symbol, Value value);
+  // Marks a given datum as written as an expression, which formulas print rounded like a
+  // result (0.58, not 0.5773502691896258); Given prints the expression.
+  void mark_written(QuantityId q) { d_.quantities_[q].written = true; }
   // Evaluates formula over the carried values of what it reads, and appends the step.
   QuantityId step(StepId id, std::string title, std::string symbol, ExprId formula, bool symbol_compound = false);
   // Adds a sentence to the step just added.

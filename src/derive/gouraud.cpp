@@ -5,8 +5,19 @@
 #include "derive/illumination.h"
 #include "derive/interpolation.h"
 #include "derive/vertex_normals.h"
+#include "text/rich_text.h"
 
 namespace shadestep {
+
+namespace {
+
+// A ratio in a sentence: as the file wrote it when that was an expression (2/3 typeset).
+std::string ratio_text(const Problem& p, const std::string& pointer, double ratio) {
+  const WrittenNumber* w = p.written_at(pointer);
+  return w && !w->plain ? math(w->exact.latex) : fmt::format("{}", ratio);
+}
+
+}  // namespace
 
 QuantityId shade_gouraud(DerivationBuilder& b, const Problem& p, const Givens& g) {
   for (const auto& name : p.edge_vertices()) {
@@ -18,13 +29,14 @@ QuantityId shade_gouraud(DerivationBuilder& b, const Problem& p, const Givens& g
   const std::string& P = p.point.name;
   const ScanLine intensities{
       Technique::Gouraud, Kind::I, Kind::I, "I",
-      [](const EdgePoint& e, const std::string& ratio_words) {
+      [&](const EdgePoint& e, const std::string& ratio_words) {
         return fmt::format("{} lies on edge {}{} with {} = {}; its intensity is interpolated from those at {} and {}.",
-                           e.name, e.from, e.to, ratio_words, e.ratio, e.from, e.to);
+                           e.name, e.from, e.to, ratio_words, ratio_text(p, e.pointer + "/ratio", e.ratio), e.from, e.to);
       },
       [&](const std::string& span_words) {
         return fmt::format("{} lies on the scan line {}{} with {} = {}; its intensity is interpolated from those at "
-                           "{} and {}.", P, Q.name, R.name, span_words, p.point.span_ratio, Q.name, R.name);
+                           "{} and {}.", P, Q.name, R.name, span_words,
+                           ratio_text(p, p.point.pointer + "/span_ratio", p.point.span_ratio), Q.name, R.name);
       }};
   return interpolate_along_scan_line(b, p, g, intensities);
 }

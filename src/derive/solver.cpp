@@ -107,6 +107,43 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
   return g;
 }
 
+// The data the file wrote as expressions ("1/sqrt(3)") print rounded in the formulas, as
+// results do; Given prints them as written.
+void mark_written(DerivationBuilder& b, const Problem& p) {
+  auto mark = [&](const StepId& id, const std::vector<std::string>& pointers) {
+    const bool written = std::any_of(pointers.begin(), pointers.end(),
+                                     [&](const std::string& ptr) { return p.has_expression(ptr); });
+    if (const auto q = b.find(id); written && q) b.mark_written(*q);
+  };
+  auto given_id = [](Kind kind, int light = 0) { return StepId{Technique::Given, kind, Place::None, "", light}; };
+  for (const auto& f : p.faces) {
+    const StepId N{Technique::Given, Kind::N, Place::Face, f.name};
+    if (f.given == Face::Given::Normal) mark(N, {f.pointer + "/normal"});
+    if (f.given == Face::Given::Plane) mark(N, {f.pointer + "/plane/0", f.pointer + "/plane/1", f.pointer + "/plane/2"});
+    for (size_t i = 0; i < f.corners.size(); ++i) {
+      mark({Technique::Given, Kind::Corner, Place::Face, f.name, 0, static_cast<int>(i + 1)},
+           {f.pointer + "/vertices/" + std::to_string(i)});
+    }
+  }
+  for (const auto& v : p.vertices) mark({Technique::Given, Kind::N, Place::Vertex, v.name}, {v.pointer + "/normal"});
+  for (size_t k = 0; k < p.lights.size(); ++k) {
+    const int light = light_number(p.lights.size(), k);
+    mark(given_id(Kind::L, light), {p.lights[k].pointer + "/direction"});
+    mark(given_id(Kind::Il, light), {p.lights[k].pointer + "/intensity"});
+  }
+  mark(given_id(Kind::V), {"/viewer"});
+  mark(given_id(Kind::Ia), {"/ambient"});
+  mark(given_id(Kind::ka), {"/material/ka"});
+  mark(given_id(Kind::kd), {"/material/kd"});
+  mark(given_id(Kind::ks), {"/material/ks"});
+  mark(given_id(Kind::n), {"/material/n"});
+  mark(given_id(Kind::d), {"/attenuation/d"});
+  mark(given_id(Kind::K), {"/attenuation/K"});
+  mark(given_id(Kind::u), {p.point.edges[0].pointer + "/ratio"});
+  mark(given_id(Kind::w), {p.point.edges[1].pointer + "/ratio"});
+  mark(given_id(Kind::t), {p.point.pointer + "/span_ratio"});
+}
+
 }  // namespace
 
 Derivation solve(const Problem& problem, const SolveOptions& options) {
@@ -116,6 +153,7 @@ Derivation solve(const Problem& problem, const SolveOptions& options) {
   b.bind(options.bound);
   b.set_rewrite(mistake_rewrite(options.mistake));
   const Givens g = derive_given(b, p);
+  mark_written(b, p);
   for (Technique t : p.techniques) {
     switch (t) {
       case Technique::Flat: b.result(t, shade_flat(b, p, g)); break;
