@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
 
 #include "derive/derivation.h"
 #include "text/latex.h"
@@ -15,33 +18,132 @@ namespace shadestep {
 
 namespace {
 
-std::string given_vector(const Vec3& v) {
-  return vector_latex({format_given(v.x), format_given(v.y), format_given(v.z)}, true);
+// How many places Given shows an expression's value to: enough to tell 1/√3 from 0.58.
+constexpr int kMinValuePlaces = 3;
+
+// The value of an expression as Given shows it after it, and whether it is that value
+// exactly: cos 60° = 0.5, but 1/√3 ≈ 0.577 (0.2 · 0.2 is 0.04, not 0.04000000000000001).
+std::pair<std::string, bool> value_shown(double x, int places) {
+  const double rounded = round_to(x, places);
+  if (std::fabs(rounded - x) > 1e-12 * std::max(1.0, std::fabs(x))) return {format_fixed(x, places), false};
+  return {format_given(rounded), true};
 }
 
-// A number as the problem wrote it, or a colour as (r, g, b).
-std::string given_number(const Value& v) {
-  if (v.is_number()) return format_given(v[0]);
-  return "(" + format_given(v[0]) + ", " + format_given(v[1]) + ", " + format_given(v[2]) + ")";
+// The number at pointer as the problem wrote it: the expression typeset, or the decimal.
+std::string written(const Problem& p, const std::string& pointer, double x) {
+  const WrittenNumber* w = p.written_at(pointer);
+  return w ? w->exact.latex : format_given(x);
 }
 
-std::string point_latex(const Vec3& v) {
-  return fmt::format("({}, {}, {})", format_given(v.x), format_given(v.y), format_given(v.z));
+// " = 0.5" or " \approx 0.577" after a datum written as an expression (from values), or
+// nothing when it was written with decimals alone.
+std::string value_after(const Problem& p, const std::vector<std::string>& pointers, const std::vector<double>& values,
+                        const std::function<std::string(const std::vector<std::string>&)>& layout) {
+  if (std::none_of(pointers.begin(), pointers.end(), [&](const std::string& at) { return p.has_expression(at); })) return "";
+  const int places = std::max(p.decimals, kMinValuePlaces);
+  bool exact = true;
+  std::vector<std::string> shown;
+  for (double x : values) {
+    auto [text, is_exact] = value_shown(x, places);
+    shown.push_back(text);
+    exact = exact && is_exact;
+  }
+  return (exact ? " = " : " \\approx ") + layout(shown);
+}
+
+std::string tuple(const std::vector<std::string>& c) { return "(" + c[0] + ", " + c[1] + ", " + c[2] + ")"; }
+
+// The pointers of the three components of the vector or colour at pointer.
+std::vector<std::string> components(const std::string& pointer) {
+  return {pointer + "/0", pointer + "/1", pointer + "/2"};
+}
+
+// Whether latex has a sum or difference outside any brackets, so that it needs brackets
+// as a factor: (1 + 2)\hat{i}.
+bool has_top_level_sum(const std::string& latex) {
+  int depth = 0;
+  for (size_t i = 0; i < latex.size(); ++i) {
+    const char c = latex[i];
+    if (c == '{' || c == '(') ++depth;
+    else if (c == '}' || c == ')') --depth;
+    else if (depth == 0 && i > 0 && (c == '+' || c == '-') && latex[i - 1] == ' ') return true;
+  }
+  return false;
+}
+
+// A component of a vector as written, ready to stand before its unit vector.
+std::string vector_component(const Problem& p, const std::string& pointer, double x) {
+  const WrittenNumber* w = p.written_at(pointer);
+  if (!w) return format_given(x);
+  std::string latex = w->exact.latex;
+  if (w->plain) return latex;
+  if (has_top_level_sum(latex)) {
+    latex = latex.find("\\frac") != std::string::npos ? "\\left(" + latex + "\\right)" : "(" + latex + ")";
+  }
+  // \cos 60^\circ\,\hat{k}: a thin space, so the unit vector is not read as part of the angle.
+  const std::string degree = "^\\circ";
+  if (latex.size() >= degree.size() && latex.compare(latex.size() - degree.size(), degree.size(), degree) == 0) {
+    latex += "\\,";
+  }
+  return latex;
+}
+
+// A given vector as written, then its value when it was written with expressions:
+// L = \sin 60^\circ\,\hat{i} + \cos 60^\circ\,\hat{k} \approx 0.866\hat{i} + 0.5\hat{k}.
+std::string given_vector(const Problem& p, const std::string& pointer, const Vec3& v) {
+  std::vector<std::string> c;
+  for (int i = 0; i < 3; ++i) c.push_back(vector_component(p, pointer + "/" + std::to_string(i), v[i]));
+  return vector_latex(c, true) + value_after(p, components(pointer), {v.x, v.y, v.z}, [](const std::vector<std::string>& shown) {
+           return vector_latex(shown, true);
+         });
+}
+
+// A number as the problem wrote it, or a colour as (r, g, b), then its value likewise.
+std::string given_number(const Problem& p, const std::string& pointer, const Value& v) {
+  if (v.is_number()) {
+    return written(p, pointer, v[0]) + value_after(p, {pointer}, {v[0]}, [](const auto& shown) { return shown[0]; });
+  }
+  std::vector<std::string> c;
+  for (int i = 0; i < 3; ++i) c.push_back(written(p, pointer + "/" + std::to_string(i), v[i]));
+  return tuple(c) + value_after(p, components(pointer), {v[0], v[1], v[2]}, tuple);
+}
+
+std::string given_number(const Problem& p, const std::string& pointer, double x) {
+  return given_number(p, pointer, Value::number(x));
+}
+
+std::string point_latex(const Problem& p, const std::string& pointer, const Vec3& v) {
+  std::vector<std::string> c;
+  for (int i = 0; i < 3; ++i) c.push_back(written(p, pointer + "/" + std::to_string(i), v[i]));
+  return tuple(c) + value_after(p, components(pointer), {v.x, v.y, v.z}, tuple);
 }
 
 }  // namespace
 
-std::string plane_latex(const Vec3& normal, double d) {
+std::string plane_latex(const Vec3& normal, double d, const std::array<std::string, 4>& written) {
   static const char* const kVar[] = {"x", "y", "z"};
+  // A coefficient as written: its sign apart, and in brackets when it is a sum.
+  auto term = [&](int i, double c) -> std::pair<bool, std::string> {
+    if (written[i].empty()) return {c < 0, format_given(std::fabs(c))};
+    std::string latex = written[i];
+    if (latex[0] == '-' && !has_top_level_sum(latex)) return {true, latex.substr(1)};
+    if (has_top_level_sum(latex) || latex[0] == '-' || latex[0] == '+') {
+      latex = latex.find("\\frac") != std::string::npos ? "\\left(" + latex + "\\right)" : "(" + latex + ")";
+    }
+    return {false, latex};
+  };
   std::string s;
   for (int i = 0; i < 3; ++i) {
     const double c = normal[i];
     if (c == 0) continue;
-    std::string mag = format_given(std::fabs(c));
+    auto [negative, mag] = term(i, c);
     if (mag == "1") mag.clear();
-    s += (s.empty() ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + ")) + mag + kVar[i];
+    s += (s.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")) + mag + kVar[i];
   }
-  if (d != 0) s += (d < 0 ? " - " : " + ") + format_given(std::fabs(d));
+  if (d != 0) {
+    auto [negative, mag] = term(3, d);
+    s += (negative ? " - " : " + ") + mag;
+  }
   return s + " = 0";
 }
 
@@ -59,18 +161,27 @@ std::vector<std::string> describe_given(const Problem& p) {
     const std::string N = named_symbol("N", f.name);
     switch (f.given) {
       case Face::Given::Normal:
-        out.push_back(fmt::format("Polygon {} has the normal {}.", f.name, math(N + " = " + given_vector(f.normal))));
+        out.push_back(fmt::format("Polygon {} has the normal {}.", f.name, math(N + " = " + given_vector(p, f.pointer + "/normal", f.normal))));
         break;
-      case Face::Given::Plane:
+      case Face::Given::Plane: {
+        const std::string plane = f.pointer + "/plane";
+        std::array<std::string, 4> coefficients;
+        for (size_t i = 0; i < 4; ++i) {
+          const WrittenNumber* w = p.written_at(plane + "/" + std::to_string(i));
+          if (w) coefficients[i] = w->exact.latex;
+        }
+        // The normal is the plane's first three numbers, so it is written as they are.
         out.push_back(fmt::format("Polygon {} lies in the plane {}, so its normal is {}.", f.name,
-                                  math(plane_latex(f.normal, f.plane_d)), math(N + " = " + given_vector(f.normal))));
+                                  math(plane_latex(f.normal, f.plane_d, coefficients)),
+                                  math(N + " = " + given_vector(p, plane, f.normal))));
         break;
+      }
       case Face::Given::Vertices: {
         std::string corners;
         for (size_t i = 0; i < f.corners.size(); ++i) {
           // Each corner its own span, and a line may end before any of them.
           corners += std::string(i ? "," : "") + list_break() + " " + math(quantities::subscript("P", latex_name(f.name) + "," + std::to_string(i + 1)) +
-                                            " = " + point_latex(f.corners[i]));
+                                            " = " + point_latex(p, f.pointer + "/vertices/" + std::to_string(i), f.corners[i]));
         }
         out.push_back(fmt::format("Polygon {} has the vertices{}, counter-clockwise seen from the front.", f.name, corners));
         break;
@@ -80,7 +191,7 @@ std::vector<std::string> describe_given(const Problem& p) {
   for (const auto& v : p.vertices) {
     if (v.normal) {
       out.push_back(fmt::format("Vertex {} has the normal {}.", v.name,
-                                math(named_symbol("N", v.name) + " = " + given_vector(*v.normal))));
+                                math(named_symbol("N", v.name) + " = " + given_vector(p, v.pointer + "/normal", *v.normal))));
     } else {
       out.push_back(v.faces.size() == 1
                         ? fmt::format("Vertex {} belongs to polygon {} only.", v.name, v.faces[0])
@@ -92,34 +203,36 @@ std::vector<std::string> describe_given(const Problem& p) {
     const std::string I = li.empty() ? "I_l" : "I_{l," + li + "}";
     out.push_back(fmt::format("{} at infinity in the direction {}, with intensity {}.",
                               p.lights.size() > 1 ? fmt::format("Light {} is", k + 1) : std::string("The light is"),
-                              math(quantities::subscript("L", li) + " = " + given_vector(p.lights[k].direction)),
-                              math(I + " = " + given_number(p.lights[k].intensity))));
+                              math(quantities::subscript("L", li) + " = " + given_vector(p, p.lights[k].pointer + "/direction", p.lights[k].direction)),
+                              math(I + " = " + given_number(p, p.lights[k].pointer + "/intensity", p.lights[k].intensity))));
   }
-  if (p.viewer) out.push_back(fmt::format("The eye is in the direction {}.", math("V = " + given_vector(*p.viewer))));
-  std::vector<std::string> material{math("k_a = " + given_number(p.material.ka)),
-                                    math("k_d = " + given_number(p.material.kd))};
+  if (p.viewer) out.push_back(fmt::format("The eye is in the direction {}.", math("V = " + given_vector(p, "/viewer", *p.viewer))));
+  std::vector<std::string> material{math("k_a = " + given_number(p, "/material/ka", p.material.ka)),
+                                    math("k_d = " + given_number(p, "/material/kd", p.material.kd))};
   if (p.specular != Specular::None) {
-    material.push_back(math("k_s = " + given_number(p.material.ks)));
-    material.push_back(math("n = " + format_given(p.material.n)));
+    material.push_back(math("k_s = " + given_number(p, "/material/ks", p.material.ks)));
+    material.push_back(math("n = " + given_number(p, "/material/n", p.material.n)));
   }
   out.push_back(fmt::format("The ambient light is {}; the material has {}; the attenuation is {}, {}.",
-                            math("I_a = " + given_number(p.ambient)), and_list(material),
-                            math("d = " + format_given(p.attenuation.d)), math("K = " + format_given(p.attenuation.K))));
+                            math("I_a = " + given_number(p, "/ambient", p.ambient)), and_list(material),
+                            math("d = " + given_number(p, "/attenuation/d", p.attenuation.d)),
+                            math("K = " + given_number(p, "/attenuation/K", p.attenuation.K))));
   if (p.colour()) {
     out.push_back("Intensities and coefficients in brackets are given per channel, (red, green, blue); a single "
                   "number applies to all three.");
   }
   const auto& [Q, R] = p.point.edges;
   const std::string& P = p.point.name;
-  auto ratio = [](const std::string& symbol, const std::string& a, const std::string& b, const std::string& c,
-                  double value) {
+  auto ratio = [&](const std::string& symbol, const std::string& a, const std::string& b, const std::string& c,
+                   const std::string& pointer, double value) {
     return math(fmt::format("{} = {}/{} = {}", symbol, latex_name(a) + latex_name(b), latex_name(a) + latex_name(c),
-                            format_given(value)));
+                            given_number(p, pointer, value)));
   };
   out.push_back(fmt::format("{} lies in polygon {}, on the scan line through {} on edge {}{} and {} on edge {}{}: {}, {}, {}.",
                             P, p.point.face, Q.name, Q.from, Q.to, R.name, R.from, R.to,
-                            ratio("u", Q.from, Q.name, Q.to, Q.ratio), ratio("w", R.from, R.name, R.to, R.ratio),
-                            ratio("t", Q.name, P, R.name, p.point.span_ratio)));
+                            ratio("u", Q.from, Q.name, Q.to, Q.pointer + "/ratio", Q.ratio),
+                            ratio("w", R.from, R.name, R.to, R.pointer + "/ratio", R.ratio),
+                            ratio("t", Q.name, P, R.name, p.point.pointer + "/span_ratio", p.point.span_ratio)));
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The problem's data described in sentences, for the Given section and composed statements.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,9 @@ namespace shadestep {
 // lights, the eye, the constants, the position of the point.
 std::vector<std::string> describe_given(const Problem& p);
 
-// "2z - 4 = 0" for the plane (0, 0, 2, -4).
-std::string plane_latex(const Vec3& normal, double d);
+// "2z - 4 = 0" for the plane (0, 0, 2, -4); a coefficient the file wrote as an expression
+// is given as its LaTeX in written (in the order a, b, c, d), else left empty.
+std::string plane_latex(const Vec3& normal, double d, const std::array<std::string, 4>& written = {});
 
 // The question in the notes' voice, for a problem file without a statement: the data of
 // describe_given, the conventions that change the answer, and what to calculate.
