@@ -64,6 +64,16 @@ file(GLOB WIDE_CORNERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/latex/*-4-d
 foreach(mode statement solution fragment)
   add_test(NAME latex.wide-corners.${mode} COMMAND ${LATEX_CHECK} compile $<TARGET_FILE:shadestep> ${mode} ${WIDE_CORNERS})
 endforeach()
+# Every datum written as an expression: fractions, roots and angles in vectors, colours,
+# corners and a plane. Given prints each typeset with its value, which must still break its
+# lines, render in KaTeX and solve as the reference does.
+set(EXPRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/latex/expressions-wide.json)
+foreach(mode statement solution fragment)
+  add_test(NAME latex.expressions.${mode} COMMAND ${LATEX_CHECK} compile $<TARGET_FILE:shadestep> ${mode} ${EXPRESSIONS})
+endforeach()
+add_test(NAME katex.expressions COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/katex_check.js $<TARGET_FILE:shadestep> ${EXPRESSIONS})
+add_test(NAME reference.expressions
+  COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare.py $<TARGET_FILE:shadestep> ${EXPRESSIONS})
 add_test(NAME latex.set COMMAND ${LATEX_CHECK} compile $<TARGET_FILE:shadestep> both ${PROBLEMS})
 add_test(NAME latex.set.statement COMMAND ${LATEX_CHECK} compile $<TARGET_FILE:shadestep> statement ${PROBLEMS})
 add_test(NAME latex.specials
