@@ -492,15 +492,18 @@ class MistakesTest(unittest.TestCase):
 
 
 class DraftsTest(unittest.TestCase):
-    """Every draft exercise in problems/drafts/ solves under every convention and mistake, and
-    gives the published values recorded in problems/drafts/published.json (only those it agrees
+    """Every draft exercise in problems/drafts/ (and every one that has moved on to problems/)
+    solves under every convention and mistake, and gives the published values recorded in problems/drafts/published.json (only those it agrees
     with; problems/drafts/SOURCES.md has the rest and why).  A key is a step id or a technique."""
 
     def test_drafts(self):
         published = load(os.path.join(ROOT, "problems", "drafts", "published.json"))
         drafts = [p for p in problem_files("problems/drafts") if not p.endswith("published.json")]
         self.assertGreaterEqual(len(drafts), 6)
-        for path in drafts:
+        # A draft the format has come to read moves to problems/; its published values stay here.
+        graduated = [os.path.join(ROOT, "problems", name) for name in published
+                     if os.path.exists(os.path.join(ROOT, "problems", name))]
+        for path in drafts + graduated:
             name = os.path.basename(path)
             spec = load(path)
             self.assertTrue(ref.uses_issue8(spec), name)
@@ -512,7 +515,7 @@ class DraftsTest(unittest.TestCase):
                 got = out["results"][key] if key in out["results"] else out["steps"][key]
                 with self.subTest(draft=name, key=key):
                     self.assertTrue(close(got, want, 5e-4), (got, want))
-        self.assertTrue(set(published) <= {os.path.basename(p) for p in drafts})
+        self.assertTrue(set(published) <= {os.path.basename(p) for p in drafts + graduated})
 
 
 if __name__ == "__main__":
