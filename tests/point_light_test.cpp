@@ -185,3 +185,13 @@ TEST_CASE("a single point under a point light needs its position; a point on a p
   CHECK(parse_error(polygon) ==
         "t.json: /point/position: a point on a polygon is placed by its ratios; give the vertices their positions instead");
 }
+
+TEST_CASE("positions written as expressions print rounded in the formulas and are carried exact", "[point-light]") {
+  json j = placed();
+  j["lights"][0]["position"] = {"1/3", 0, "sqrt(9)"};
+  j["vertices"][1]["position"] = {"2*2", 0, 0};
+  const Derivation d = solve(parse(j));
+  // L_B = (1/3 − 4, 0, 3): 1/3 printed to 2 places; √9 and 2·2 are whole, so 3 and 4.
+  CHECK(forms(d, "gouraud.L_B").substituted == "(0.33\\hat{i} + 3\\hat{k}) - (4\\hat{i})");
+  CHECK(vector_of(d, "gouraud.L_B").x == Approx(1.0 / 3 - 4).margin(1e-15));
+}

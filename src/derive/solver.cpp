@@ -30,8 +30,21 @@ Problem apply_options(Problem p, const SolveOptions& o) {
 
 namespace {
 
-QuantityId given(DerivationBuilder& b, Kind kind, std::string symbol, Value v, int light = 0) {
-  return b.given({Technique::Given, kind, Place::None, "", light}, std::move(symbol), v);
+// Binds a datum of the problem, read from the numbers at `pointers` (a vector's pointer covers
+// its three numbers). Data the file wrote as expressions ("1/sqrt(3)") print rounded in the
+// formulas, as results do; Given prints them as written.
+QuantityId bind(DerivationBuilder& b, const Problem& p, const StepId& id, std::string symbol, Value v,
+                std::initializer_list<std::string> pointers) {
+  const QuantityId q = b.given(id, std::move(symbol), v);
+  if (std::any_of(pointers.begin(), pointers.end(), [&](const std::string& at) { return p.has_expression(at); })) {
+    b.mark_written(q);
+  }
+  return q;
+}
+
+QuantityId given(DerivationBuilder& b, const Problem& p, Kind kind, std::string symbol, Value v, const std::string& pointer,
+                 int light = 0) {
+  return bind(b, p, {Technique::Given, kind, Place::None, "", light}, std::move(symbol), v, {pointer});
 }
 
 // The data of the problem, bound as given quantities, then the unit light and eye vectors.
@@ -41,15 +54,18 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
   for (const auto& f : p.faces) {
     const StepId N{Technique::Given, Kind::N, Place::Face, f.name};
     if (f.given != Face::Given::Vertices) {
-      g.normal[f.name] = b.given(N, named_symbol("N", f.name), Value::vector(f.normal));
+      const std::string at = f.pointer + (f.given == Face::Given::Normal ? "/normal" : "/plane");
+      g.normal[f.name] = f.given == Face::Given::Normal
+                             ? bind(b, p, N, named_symbol("N", f.name), Value::vector(f.normal), {at})
+                             : bind(b, p, N, named_symbol("N", f.name), Value::vector(f.normal), {at + "/0", at + "/1", at + "/2"});
       continue;
     }
     // Newell's method: N = Σ P_i × P_(i+1), twice the polygon's vector area.
     std::vector<QuantityId> corners;
     for (size_t i = 0; i < f.corners.size(); ++i) {
       const StepId corner{Technique::Given, Kind::Corner, Place::Face, f.name, 0, static_cast<int>(i + 1)};
-      corners.push_back(b.given(corner, q::subscript("P", latex_name(f.name) + "," + std::to_string(i + 1)),
-                                Value::vector(f.corners[i])));
+      corners.push_back(bind(b, p, corner, q::subscript("P", latex_name(f.name) + "," + std::to_string(i + 1)),
+                             Value::vector(f.corners[i]), {f.pointer + "/vertices/" + std::to_string(i)}));
     }
     std::vector<ExprId> terms;
     for (size_t i = 0; i < corners.size(); ++i) {
@@ -65,22 +81,25 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
   for (const auto& v : p.vertices) {
     if (v.normal) {
       g.normal[v.name] =
-          b.given({Technique::Given, Kind::N, Place::Vertex, v.name}, named_symbol("N", v.name), Value::vector(*v.normal));
+          bind(b, p, {Technique::Given, Kind::N, Place::Vertex, v.name}, named_symbol("N", v.name),
+               Value::vector(*v.normal), {v.pointer + "/normal"});
     }
   }
   if (p.single_point()) {
     const std::string& P = p.point.name;
-    g.normal[P] = b.given({Technique::Given, Kind::N, Place::Point, P}, named_symbol("N", P),
-                          Value::vector(*p.point.normal));
+    g.normal[P] = bind(b, p, {Technique::Given, Kind::N, Place::Point, P}, named_symbol("N", P),
+                       Value::vector(*p.point.normal), {"/point/normal"});
   }
   if (!p.needs_positions().empty()) {
     if (p.single_point()) {
-      g.position[p.point.name] = b.given({Technique::Given, Kind::Pos, Place::Point, p.point.name},
-                                         q::position_symbol(latex_name(p.point.name)), Value::vector(*p.point.position));
+      g.position[p.point.name] = bind(b, p, {Technique::Given, Kind::Pos, Place::Point, p.point.name},
+                                      q::position_symbol(latex_name(p.point.name)), Value::vector(*p.point.position),
+                                      {"/point/position"});
     }
     for (const auto& name : p.edge_vertices()) {
-      g.position[name] = b.given({Technique::Given, Kind::Pos, Place::Vertex, name},
-                                 q::position_symbol(latex_name(name)), Value::vector(*p.vertex(name).position));
+      const Vertex& v = p.vertex(name);
+      g.position[name] = bind(b, p, {Technique::Given, Kind::Pos, Place::Vertex, name}, q::position_symbol(latex_name(name)),
+                              Value::vector(*v.position), {v.pointer + "/position"});
     }
   }
   std::vector<QuantityId> L;
@@ -88,32 +107,36 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
     const Light& l = p.lights[k];
     const std::string li = q::light_index(p, k);
     const int light = light_number(p.lights.size(), k);
-    L.push_back(l.at_infinity() ? given(b, Kind::L, q::subscript("L", li), Value::vector(l.direction), light) : 0);
-    g.light_position.push_back(
-        l.at_infinity() ? 0 : given(b, Kind::LightPos, q::light_position_symbol(p, k), Value::vector(*l.position), light));
-    g.Il.push_back(given(b, Kind::Il, li.empty() ? "I_l" : "I_{l," + li + "}", l.intensity, light));
+    L.push_back(l.at_infinity()
+                    ? given(b, p, Kind::L, q::subscript("L", li), Value::vector(l.direction), l.pointer + "/direction", light)
+                    : 0);
+    g.light_position.push_back(l.at_infinity() ? 0
+                                               : given(b, p, Kind::LightPos, q::light_position_symbol(p, k),
+                                                       Value::vector(*l.position), l.pointer + "/position", light));
+    g.Il.push_back(given(b, p, Kind::Il, li.empty() ? "I_l" : "I_{l," + li + "}", l.intensity, l.pointer + "/intensity", light));
   }
   g.specular = p.has_specular();
   g.blinn = p.specular == Specular::Blinn;
-  const QuantityId V = p.viewer ? given(b, Kind::V, "V", Value::vector(*p.viewer)) : 0;
-  if (p.eye && g.specular) g.eye = given(b, Kind::Eye, q::eye_position_symbol(), Value::vector(*p.eye));
-  g.Ia = given(b, Kind::Ia, "I_a", p.ambient);
-  g.ka = given(b, Kind::ka, "k_a", p.material.ka);
-  g.kd = given(b, Kind::kd, "k_d", p.material.kd);
-  g.ks = given(b, Kind::ks, "k_s", p.material.ks);
-  g.n = given(b, Kind::n, "n", Value::number(p.material.n));
-  if (p.attenuation.form == Attenuation::Form::Notes) {
-    g.d = given(b, Kind::d, "d", Value::number(p.attenuation.d));
-    g.K = given(b, Kind::K, "K", Value::number(p.attenuation.K));
+  const QuantityId V = p.viewer ? given(b, p, Kind::V, "V", Value::vector(*p.viewer), "/viewer") : 0;
+  if (p.eye && g.specular) g.eye = given(b, p, Kind::Eye, q::eye_position_symbol(), Value::vector(*p.eye), "/eye");
+  g.Ia = given(b, p, Kind::Ia, "I_a", p.ambient, "/ambient");
+  g.ka = given(b, p, Kind::ka, "k_a", p.material.ka, "/material/ka");
+  g.kd = given(b, p, Kind::kd, "k_d", p.material.kd, "/material/kd");
+  g.ks = given(b, p, Kind::ks, "k_s", p.material.ks, "/material/ks");
+  g.n = given(b, p, Kind::n, "n", Value::number(p.material.n), "/material/n");
+  const Attenuation& a = p.attenuation;
+  if (a.form == Attenuation::Form::Notes) {
+    g.d = given(b, p, Kind::d, "d", Value::number(a.d), "/attenuation/d");
+    g.K = given(b, p, Kind::K, "K", Value::number(a.K), "/attenuation/K");
   } else {
-    g.a0 = given(b, Kind::a0, "a_0", Value::number(p.attenuation.a0));
-    g.a1 = given(b, Kind::a1, "a_1", Value::number(p.attenuation.a1));
-    g.a2 = given(b, Kind::a2, "a_2", Value::number(p.attenuation.a2));
+    g.a0 = given(b, p, Kind::a0, "a_0", Value::number(a.a0), "/attenuation/a0");
+    g.a1 = given(b, p, Kind::a1, "a_1", Value::number(a.a1), "/attenuation/a1");
+    g.a2 = given(b, p, Kind::a2, "a_2", Value::number(a.a2), "/attenuation/a2");
   }
   if (!p.single_point()) {  // the ratios place the point on a polygon
-    g.u = given(b, Kind::u, "u", Value::number(p.point.edges[0].ratio));
-    g.w = given(b, Kind::w, "w", Value::number(p.point.edges[1].ratio));
-    g.t = given(b, Kind::t, "t", Value::number(p.point.span_ratio));
+    g.u = given(b, p, Kind::u, "u", Value::number(p.point.edges[0].ratio), p.point.edges[0].pointer + "/ratio");
+    g.w = given(b, p, Kind::w, "w", Value::number(p.point.edges[1].ratio), p.point.edges[1].pointer + "/ratio");
+    g.t = given(b, p, Kind::t, "t", Value::number(p.point.span_ratio), p.point.pointer + "/span_ratio");
   }
 
   for (size_t k = 0; k < p.lights.size(); ++k) {
