@@ -27,6 +27,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "reference"))
+import shading_reference  # noqa: E402  (reads a problem's expressions into numbers)
+
 PDFLATEX = ["pdflatex", "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error"]
 
 
@@ -173,10 +176,32 @@ def shown_numbers(binary, problem):
     return numbers
 
 
+def given_numbers(spec, decimals):
+    """Every number of the problem's data, shown to `decimals` places: a datum may equal a
+    result (k_s is the specular part when R.V = 1 and I_l = 1), and the statement gives it."""
+    out = set()
+    def walk(x):
+        if isinstance(x, bool):
+            return
+        if isinstance(x, (int, float)):
+            out.add(f"{x:.{decimals}f}")
+        elif isinstance(x, list):
+            for y in x:
+                walk(y)
+        elif isinstance(x, dict):
+            for key, y in x.items():
+                if key not in ("checking", "precision"):
+                    walk(y)
+    walk(shading_reference.resolve(spec))
+    return out
+
+
 def check_statement_numbers(binary, problem):
     numbers = shown_numbers(binary, problem)
     with open(problem, encoding="utf-8") as f:
         spec = json.load(f)
+    decimals = spec.get("precision", {}).get("decimals", 2)
+    numbers -= given_numbers(spec, decimals)
     spec.pop("statement", None)
     with tempfile.TemporaryDirectory() as folder:
         composed = os.path.join(folder, "composed.json")

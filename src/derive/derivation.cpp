@@ -1,5 +1,7 @@
 #include "derive/derivation.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "text/numbers.h"
@@ -67,13 +69,15 @@ RefText Derivation::ref_text(QuantityId id) const {
   // The printed number is always the one carried, rounded for display (a bound student's
   // value included), so that the numbers printed give the result printed.
   const Value& v = q.carried;
-  // A datum written as an expression prints rounded, unless it is a decimal that short (cos 60° is 0.5).
+  // A datum written as an expression prints rounded, unless it is a decimal that short:
+  // cos 60° is 0.5, and 0.2·0.2 is 0.04 (its double, 0.04000000000000001, is not shorter).
   auto shown = [&](double x) {
     if (x == 0 || (q.given && !q.written)) return format_given(x);
-    const std::string exact = format_given(x);
-    const size_t point = exact.find('.');
-    const bool short_decimal = point == std::string::npos || exact.size() - point - 1 <= static_cast<size_t>(decimals_);
-    return q.written && short_decimal ? exact : format_fixed(x, decimals_);
+    if (q.written) {
+      const double rounded = round_to(x, decimals_);
+      if (std::fabs(rounded - x) <= 1e-12 * std::max(1.0, std::fabs(x))) return format_given(rounded);
+    }
+    return format_fixed(x, decimals_);
   };
   RefText t{q.symbol, q.symbol_compound, "", v.is_vector(), false, {}};
   switch (v.kind) {

@@ -501,7 +501,7 @@ class DraftsTest(unittest.TestCase):
         published = load(os.path.join(ROOT, "problems", "drafts", "published.json"))
         drafts = [p for p in problem_files("problems/drafts") if not p.endswith("published.json")]
         joined = [p for p in problem_files("problems") if os.path.basename(p) in published]
-        self.assertGreaterEqual(len(drafts) + len(joined), 8)  # the exercises of SOURCES.md's table
+        self.assertGreaterEqual(len(drafts) + len(joined), 6)  # those of SOURCES.md with published values
         for path in drafts + joined:
             name = os.path.basename(path)
             spec = load(path)
