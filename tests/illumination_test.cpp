@@ -89,3 +89,25 @@ TEST_CASE("several lights are told apart in the symbols", "[illumination]") {
   CHECK(symbol_of(d, "given.Lhat@2") == "\\hat{L}_{2}");
   CHECK(forms(d, "flat.I_P").symbolic.find("\\frac{I_{l,2}}{d + K}") != std::string::npos);
 }
+
+TEST_CASE("in a problem in colour every intensity is a colour, even one whose factors are all numbers",
+          "[illumination][colour]") {
+  json j = simple_problem();
+  j["material"]["kd"] = {0.5, 0.25, 0};  // only k_d per channel
+  j["components"] = true;
+  const Derivation d = solve(parse(j));
+  // I_a k_a = 0.1 in every channel; the specular part 10 · 0.4 · 1 = 4 likewise.
+  const Value& ambient = carried(d, "flat.ambient_P");
+  REQUIRE(ambient.kind == ValueKind::Colour);
+  CHECK(ambient[0] == Approx(0.1));
+  CHECK(ambient[2] == Approx(0.1));
+  CHECK(carried(d, "flat.specular_P").kind == ValueKind::Colour);
+  CHECK(carried(d, "flat.diffuse_P")[1] == Approx(2.5));
+  CHECK(forms(d, "flat.ambient_P").symbolic == "I_a k_a");
+  // With the light behind, I_P is I_a k_a alone: still a colour.
+  j["lights"][0]["direction"] = {0, 0, -1};
+  j["components"] = false;
+  const Derivation behind = solve(parse(j));
+  CHECK(carried(behind, "flat.I_P").kind == ValueKind::Colour);
+  CHECK(carried(behind, "flat.I_P")[1] == Approx(0.1));
+}

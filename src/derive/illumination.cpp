@@ -59,11 +59,14 @@ QuantityId illuminate(DerivationBuilder& b, const Problem& p, const Givens& g, c
   if (!at.position && !p.needs_positions().empty()) throw std::logic_error("no position for the point " + at.label);
   auto id = [&](Kind kind, int light) { return StepId{at.technique, kind, at.place, at.label, light}; };
   const std::string point = latex_name(at.label);
+  // In a problem in colour every intensity is one, even where all its factors are numbers.
+  const bool colour = p.colour();
+  auto in_colour = [&](ExprId f) { return colour ? e.as_colour(f) : f; };
   // With components, each term of the model is a step of its own and the intensity their sum.
   auto term_step = [&](Kind kind, int light, const std::string& sub, const std::string& words, ExprId formula) {
     const std::string li = light ? "," + std::to_string(light) : "";
     const QuantityId q = b.step(id(kind, light), fmt::format("The {} {}.", words, at.where),
-                                "I^{\\mathrm{" + sub + "}}_{" + point + li + "}", formula);
+                                "I^{\\mathrm{" + sub + "}}_{" + point + li + "}", in_colour(formula));
     explain_clamps(b, g, q, at.where);
     return e.ref(q);
   };
@@ -192,7 +195,7 @@ QuantityId illuminate(DerivationBuilder& b, const Problem& p, const Givens& g, c
     }
   }
 
-  const QuantityId I = b.step(id(Kind::I, 0), title, q::subscript("I", point), e.add(terms));
+  const QuantityId I = b.step(id(Kind::I, 0), title, q::subscript("I", point), in_colour(e.add(terms)));
   explain_clamps(b, g, I, at.where);
   return I;
 }

@@ -80,7 +80,12 @@ ExprId swapped_weights(DerivationBuilder& b, const StepId& id, ExprId f) {
 // The ambient term, or the ambient step where the terms are steps of their own, leaves the sum.
 ExprId missing_ambient(DerivationBuilder& b, const StepId& id, ExprId f) {
   ExprPool& e = b.e();
-  if (id.kind != Kind::I || e.node(f).op != Op::Add) return f;
+  if (id.kind != Kind::I) return f;
+  if (e.node(f).op == Op::AsColour) {  // the sum of a problem in colour
+    const ExprId inner = missing_ambient(b, id, e.arg(f, 0));
+    return inner == e.arg(f, 0) ? f : e.as_colour(inner);
+  }
+  if (e.node(f).op != Op::Add) return f;
   std::vector<ExprId> kept;
   for (size_t i = 0; i < e.node(f).count; ++i) {
     if (e.node(e.arg(f, i)).role != Role::Ambient) kept.push_back(e.arg(f, i));

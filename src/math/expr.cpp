@@ -88,6 +88,7 @@ class Renderer {
       // A clamp that lets its argument through prints as the argument; one that zeroes it
       // takes its whole term out of the sum around it (see terms()).
       case Op::Max0: return render(arg(e, 0));
+      case Op::AsColour: return render(arg(e, 0));  // "a number applies to every channel" goes without saying
       case Op::IfLit: return render(arg(e, 1));
       // A cap is part of the formula as the lecturer sets it, so it is always written.
       case Op::Min1: return {"\\min\\left(1, " + render(arg(e, 0)).text + "\\right)", kAtom};
@@ -140,6 +141,7 @@ class Renderer {
   // one term.
   std::vector<std::string> terms(ExprId e) const {
     const Node& n = pool_.node(e);
+    if (n.op == Op::AsColour) return terms(arg(e, 0));
     if (n.op != Op::Add && n.op != Op::Sub) return {render(e).text};
     std::vector<std::string> out;
     for (size_t i = 0; i < n.count; ++i) {

@@ -37,6 +37,7 @@ enum class Op : unsigned char {
   Max0,     // max(0, args[0]): a specular term of a reflection pointing away from the eye is 0
   IfLit,    // args[1] where args[0] > 0, else 0: a light behind the surface adds nothing
   Min1,     // min(1, args[0]): an attenuation factor capped at 1
+  AsColour, // args[0] as a colour: a number becomes the same in every channel (a problem in colour)
 };
 
 // What a term of the illumination model is, so that a mistake can find it and a sentence
@@ -74,6 +75,7 @@ class ExprPool {
   ExprId max0(ExprId a) { return make(Op::Max0, {a}); }
   ExprId if_lit(ExprId cosine, ExprId term) { return make(Op::IfLit, {cosine, term}); }
   ExprId min1(ExprId a) { return make(Op::Min1, {a}); }
+  ExprId as_colour(ExprId a) { return make(Op::AsColour, {a}); }
   // The unit vector along a: a/|a|.
   ExprId unit(ExprId a) { return div(a, length(a)); }
   // The same node with args replaced (a rewrite), and the node e tagged with a role.
@@ -186,6 +188,12 @@ ValueT<T> evaluate(const ExprPool& pool, ExprId e, const Lookup& lookup) {
     case Op::Ref: return lookup(n.ref);
     case Op::Const: return V::number(T(n.constant));
     case Op::Bracket: return arg(0);
+    case Op::AsColour: {
+      const V a = arg(0);
+      if (a.kind == ValueKind::Colour) return a;
+      if (a.kind != ValueKind::Number) mismatch();
+      return V::colour({a.c.x, a.c.x, a.c.x});
+    }
     case Op::Add:
     case Op::Sub: {
       V acc = arg(0);
@@ -264,7 +272,8 @@ bool clamped_to_zero(const ExprPool& pool, ExprId e, const Lookup& lookup) {
       }
       return false;
     case Op::Pow:
-    case Op::Bracket: return clamped_to_zero(pool, pool.arg(e, 0), lookup);
+    case Op::Bracket:
+    case Op::AsColour: return clamped_to_zero(pool, pool.arg(e, 0), lookup);
     case Op::Add:
       for (size_t i = 0; i < n.count; ++i) {
         if (!clamped_to_zero(pool, pool.arg(e, i), lookup)) return false;

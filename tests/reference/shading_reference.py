@@ -698,7 +698,7 @@ class ExtendedSolver(Solver):
                 both = self.scaled(intensity, f, cadd(kd_term, ks_term))
             if self.components:
                 diffuse = self.step(self.lid(f"{tech}.diffuse_{x}", k), diffuse, kind=self.ikind)
-                if self.specular != "none":
+                if specular_on:                   # no specular term at all: no step for it
                     specular = self.step(self.lid(f"{tech}.specular_{x}", k), specular, kind=self.ikind)
                 total = cadd(total, cadd(diffuse, specular))
             elif not behind:

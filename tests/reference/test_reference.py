@@ -417,9 +417,9 @@ class ColourTest(unittest.TestCase):
                 self.assertEqual(kind, part["kinds"][sid])
                 self.assertTrue(close(got, value, 1e-12), (sid, got, value))
         # The colour problem has the channel's steps, plus only the specular ones that a
-        # channel with k_s = 0 drops (with an eye position, V and V-hat at each point too).
+        # channel with k_s = 0 drops (its specular parts, and with an eye position V and V-hat).
         for sid in set(whole["steps"]) - set(part["steps"]):
-            self.assertRegex(sid, r"\.(R|RdotV|H|NdotH|V|Vhat)_")
+            self.assertRegex(sid, r"\.(R|RdotV|H|NdotH|V|Vhat|specular)_")
         for tech, value in part["results"].items():
             self.assertTrue(close(whole["results"][tech][c], value, 1e-12))
 
