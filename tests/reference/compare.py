@@ -3,7 +3,9 @@
 
 Usage: python3 compare.py SHADESTEP_BINARY PROBLEM.json [extra flags...]
 Runs `SHADESTEP_BINARY solve PROBLEM.json --format json [extra flags]` and
-`shading_reference.py PROBLEM.json [extra flags]`; every step id and result the
+`shading_reference.py PROBLEM.json [extra flags]` (`scanline_reference.py` when the problem
+uses what issue 9 adds: "points", or a point by "screen", "barycentric" or "centroid"; a
+result may then be {point: I} per technique, compared entry by entry); every step id and result the
 reference produces must appear in the binary's output with an equal value
 (within 1e-9, relative or absolute), and where the binary says a step's "kind"
 (number, vector or colour), the same kind.  Extra step ids in the binary are fine.
@@ -15,7 +17,23 @@ import subprocess
 import sys
 
 TOL = 1e-9
-REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "shading_reference.py")
+HERE = os.path.dirname(os.path.abspath(__file__))
+REFERENCE = os.path.join(HERE, "shading_reference.py")
+SCANLINE_REFERENCE = os.path.join(HERE, "scanline_reference.py")
+
+
+def reference_for(problem):
+    """shading_reference.py, or scanline_reference.py for a problem that uses issue 9."""
+    try:
+        with open(problem) as fh:
+            spec = json.load(fh)
+    except (OSError, ValueError):
+        return REFERENCE                 # let the reference itself report the bad file
+    point = spec.get("point") if isinstance(spec, dict) else None
+    if isinstance(spec, dict) and ("points" in spec or (isinstance(point, dict) and any(
+            k in point for k in ("screen", "barycentric", "centroid", "scanlines", "edge_names")))):
+        return SCANLINE_REFERENCE
+    return REFERENCE
 
 
 def run_json(cmd):
@@ -29,6 +47,9 @@ def run_json(cmd):
 
 
 def close(a, b):
+    if isinstance(a, dict) or isinstance(b, dict):
+        return (isinstance(a, dict) and isinstance(b, dict) and set(a) == set(b)
+                and all(close(a[k], b[k]) for k in a))
     if isinstance(a, list) or isinstance(b, list):
         return (isinstance(a, list) and isinstance(b, list) and len(a) == len(b)
                 and all(close(x, y) for x, y in zip(a, b)))
@@ -41,7 +62,7 @@ def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     binary, problem, extra = sys.argv[1], sys.argv[2], sys.argv[3:]
-    ref = run_json([sys.executable, REFERENCE, problem] + extra)
+    ref = run_json([sys.executable, reference_for(problem), problem] + extra)
     got = run_json([binary, "solve", problem, "--format", "json"] + extra)
     got_steps = {s["id"]: s.get("value") for s in got.get("steps", [])}
     got_kinds = {s["id"]: s["kind"] for s in got.get("steps", []) if "kind" in s}
