@@ -40,6 +40,8 @@ endforeach()
 # colour channel by channel and the other additions of the next format (test_reference.py).
 add_test(NAME reference.self-test COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference/reference_test.py)
 add_test(NAME reference.self-test.additions COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_reference.py)
+# Issue 9's reference (screen, barycentric and several points, the incremental scan lines).
+add_test(NAME reference.self-test.scanlines COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_scanline_reference.py)
 
 # LaTeX, PDF and figures (tests/latex_check.py; pdflatex, pdftotext and xmllint):
 #   latex.NAME.{statement,solution,fragment}  typeset with no error, undefined reference or
