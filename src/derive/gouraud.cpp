@@ -11,8 +11,11 @@ namespace shadestep {
 
 namespace {
 
-// A ratio in a sentence: as the file wrote it when that was an expression (2/3 typeset).
-std::string ratio_text(const Problem& p, const std::string& pointer, double ratio) {
+// A ratio in a sentence: as the file wrote it when that was an expression (2/3 typeset), or
+// as its step shows it when it was found from screen coordinates or weights.
+std::string ratio_text(const DerivationBuilder& b, const Problem& p, const std::string& pointer, double ratio,
+                       QuantityId step) {
+  if (p.point.placement != Placement::Ratios) return b.so_far().display(b.carried(step));
   const WrittenNumber* w = p.written_at(pointer);
   return w && !w->plain ? math(w->exact.latex) : fmt::format("{}", ratio);
 }
@@ -33,12 +36,12 @@ QuantityId shade_gouraud(DerivationBuilder& b, const Problem& p, const Givens& g
       Technique::Gouraud, Kind::I, Kind::I, "I",
       [&](const EdgePoint& e, const std::string& ratio_words) {
         return fmt::format("{} lies on edge {}{} with {} = {}; its intensity is interpolated from those at {} and {}.",
-                           e.name, e.from, e.to, ratio_words, ratio_text(p, e.pointer + "/ratio", e.ratio), e.from, e.to);
+                           e.name, e.from, e.to, ratio_words, ratio_text(b, p, e.pointer + "/ratio", e.ratio, &e == &Q ? g.u : g.w), e.from, e.to);
       },
       [&](const std::string& span_words) {
         return fmt::format("{} lies on the scan line {}{} with {} = {}; its intensity is interpolated from those at "
                            "{} and {}.", P, Q.name, R.name, span_words,
-                           ratio_text(p, p.point.pointer + "/span_ratio", p.point.span_ratio), Q.name, R.name);
+                           ratio_text(b, p, p.point.pointer + "/span_ratio", p.point.span_ratio, g.t), Q.name, R.name);
       }};
   return interpolate_along_scan_line(b, p, g, intensities);
 }

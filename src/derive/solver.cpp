@@ -10,6 +10,7 @@
 #include "derive/gouraud.h"
 #include "derive/lighting.h"
 #include "derive/phong.h"
+#include "derive/placement.h"
 #include "derive/givens.h"
 #include "derive/vertex_normals.h"
 #include "problem/error.h"
@@ -24,7 +25,11 @@ namespace q = quantities;
 Problem apply_options(Problem p, const SolveOptions& o) {
   if (o.decimals) p.decimals = *o.decimals;
   if (o.carry) p.carry = *o.carry;
-  if (o.weights) p.weights = *o.weights;
+  if (o.weights) {
+    const bool placed = p.point.placement != Placement::Ratios;  // the coordinates fix the weights
+    p.weights = placed ? Weights::Linear : *o.weights;
+    if (placed && *o.weights == Weights::Notes) p.notes_weights_ignored = true;
+  }
   return p;
 }
 
@@ -133,11 +138,7 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
     g.a1 = given(b, p, Kind::a1, "a_1", Value::number(a.a1), "/attenuation/a1");
     g.a2 = given(b, p, Kind::a2, "a_2", Value::number(a.a2), "/attenuation/a2");
   }
-  if (!p.single_point()) {  // the ratios place the point on a polygon
-    g.u = given(b, p, Kind::u, "u", Value::number(p.point.edges[0].ratio), p.point.edges[0].pointer + "/ratio");
-    g.w = given(b, p, Kind::w, "w", Value::number(p.point.edges[1].ratio), p.point.edges[1].pointer + "/ratio");
-    g.t = given(b, p, Kind::t, "t", Value::number(p.point.span_ratio), p.point.pointer + "/span_ratio");
-  }
+  if (!p.single_point()) place_point(b, p, g);  // the ratios u, w and t that place P on the polygon
 
   for (size_t k = 0; k < p.lights.size(); ++k) {
     if (!p.lights[k].at_infinity()) {  // its direction depends on the point: found there
@@ -182,7 +183,9 @@ Derivation solve(const Problem& problem, const SolveOptions& options) {
       case Technique::Gouraud: b.result(t, shade_gouraud(b, p, g)); break;
       case Technique::Phong: b.result(t, shade_phong(b, p, g)); break;
       case Technique::Lighting: b.result(t, shade_lighting(b, p, g)); break;
-      case Technique::Given: break;
+      case Technique::Given:
+      case Technique::Screen:
+      case Technique::Barycentric: break;
     }
   }
   Derivation d = std::move(b).build();

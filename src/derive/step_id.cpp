@@ -22,6 +22,9 @@ const char* kind_name(const StepId& id) {
     case Kind::LightPos: return "Lpos";
     case Kind::Eye: return "E";
     case Kind::Pos: return "pos";
+    case Kind::x: return "x";
+    case Kind::y: return "y";
+    case Kind::Bary: return "bary";
     case Kind::Dist: return "d";
     case Kind::f: return "f";
     case Kind::u: return "u";
@@ -82,6 +85,8 @@ const char* technique_words(Technique t) {
     case Technique::Gouraud: return "Gouraud";
     case Technique::Phong: return "Phong";
     case Technique::Lighting: return "Lighting";
+    case Technique::Screen: return "Screen";
+    case Technique::Barycentric: return "Barycentric";
   }
   return "";
 }

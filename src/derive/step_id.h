@@ -13,6 +13,7 @@ enum class Kind : unsigned char {
   L, Il, V, Ia, ka, kd, ks, n, d, K,  // the light, the eye and the constants
   a0, a1, a2,                         // the attenuation 1/(a0 + a1 d + a2 d²)
   LightPos, Eye, Pos,                 // where a point light, the eye and a point are
+  x, y, Bary,                         // screen coordinates and barycentric weights
   u, w, t,                            // the ratios AQ/AB, BR/BC, QP/QR
   N,                                  // a normal: given, by Newell's method, summed at a vertex, or interpolated
   Corner,                             // a corner of a face given by its vertices

@@ -34,7 +34,7 @@ nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFo
   doc["given_steps"] = nlohmann::json::array();
   int number = 0;
   for (const auto& s : d.steps()) {
-    if (d.quantity(s).id.technique == Technique::Given) doc["given_steps"].push_back(step_data(d, s, ++number, f));
+    if (before_techniques(d.quantity(s).id.technique)) doc["given_steps"].push_back(step_data(d, s, ++number, f));
   }
 
   const std::string I_P = named_symbol("I", p.point.name);

@@ -253,6 +253,43 @@ std::vector<std::string> describe_given(const Problem& p) {
   if (p.single_point()) return out;  // no polygon, so no scan line
   const auto& [Q, R] = p.point.edges;
   const std::string& P = p.point.name;
+  const std::string in_face = p.point.face.empty() ? "" : fmt::format(" (in polygon {})", p.point.face);
+  const auto& tri = p.point.triangle;
+  if (p.point.placement == Placement::Screen) {
+    std::vector<std::string> places;
+    for (size_t i = 0; i < 3; ++i) {
+      const std::string at = p.point.pointer + "/screen/" + tri[i];
+      places.push_back(fmt::format("{} at {}", tri[i],
+                                   math("(" + given_number(p, at + "/0", p.point.screen[i][0]) + ", " +
+                                        given_number(p, at + "/1", p.point.screen[i][1]) + ")")));
+    }
+    const std::string at = p.point.pointer + "/screen/" + P;
+    out.push_back(fmt::format("On the screen (x to the right, y upwards) the triangle has its vertices {}, and {}{} is at {}.",
+                              and_list(places), P, in_face,
+                              math("(" + given_number(p, at + "/0", p.point.screen_P[0]) + ", " +
+                                   given_number(p, at + "/1", p.point.screen_P[1]) + ")")));
+    return out;
+  }
+  if (p.point.placement == Placement::Barycentric) {
+    const auto& w = p.point.barycentric;
+    if (w[0] == 1.0 / 3 && w[1] == 1.0 / 3 && w[2] == 1.0 / 3) {
+      out.push_back(fmt::format("{}{} is the centroid of the triangle {}{}{}: {}.", P, in_face, tri[0], tri[1], tri[2],
+                                math(latex_name(P) + " = \\alpha " + latex_name(tri[0]) + " + \\beta " + latex_name(tri[1]) +
+                                     " + \\gamma " + latex_name(tri[2]) + ", \\ \\alpha = \\beta = \\gamma = \\frac{1}{3}")));
+    } else {
+      static const char* const kGreek[] = {"\\alpha", "\\beta", "\\gamma"};
+      std::vector<std::string> weights;
+      for (size_t i = 0; i < 3; ++i) {
+        weights.push_back(math(std::string(kGreek[i]) + " = " +
+                               given_number(p, p.point.pointer + "/barycentric/" + tri[i], w[i])));
+      }
+      out.push_back(fmt::format("{}{} is the point {} of the triangle, with {}.", P, in_face,
+                                math(latex_name(P) + " = \\alpha " + latex_name(tri[0]) + " + \\beta " + latex_name(tri[1]) +
+                                     " + \\gamma " + latex_name(tri[2])),
+                                and_list(weights)));
+    }
+    return out;
+  }
   auto ratio = [&](const std::string& symbol, const std::string& a, const std::string& b, const std::string& c,
                    const std::string& pointer, double value) {
     return math(fmt::format("{} = {}/{} = {}", symbol, latex_name(a) + latex_name(b), latex_name(a) + latex_name(c),
@@ -299,13 +336,16 @@ std::string compose_statement(const Problem& p) {
              ? " Take the normal at a vertex as the sum of the normals of the polygons that meet there."
              : " Take the normal at a vertex as the sum of the unit normals of the polygons that meet there.";
   }
-  // The weights change the answer, so the question says which end gets u.
+  // The weights change the answer, so the question says which end gets u; coordinates and
+  // barycentric weights fix them.
   const auto& Q = p.point.edges[0];
-  const std::string XQ = quantities::subscript("X", latex_name(Q.name)), XA = quantities::subscript("X", latex_name(Q.from)),
-                    XB = quantities::subscript("X", latex_name(Q.to));
-  s += " Interpolate any quantity X as " +
-       math(p.weights == Weights::Linear ? XQ + " = (1 - u) " + XA + " + u " + XB : XQ + " = u " + XA + " + (1 - u) " + XB) +
-       ", and likewise along the other edge and the scan line.";
+  if (p.point.placement == Placement::Ratios) {
+    const std::string XQ = quantities::subscript("X", latex_name(Q.name)),
+                      XA = quantities::subscript("X", latex_name(Q.from)), XB = quantities::subscript("X", latex_name(Q.to));
+    s += " Interpolate any quantity X as " +
+         math(p.weights == Weights::Linear ? XQ + " = (1 - u) " + XA + " + u " + XB : XQ + " = u " + XA + " + (1 - u) " + XB) +
+         ", and likewise along the other edge and the scan line.";
+  }
   if (p.specular == Specular::Blinn) {
     s += " Take the specular term by Blinn's halfway vector, " +
          math("(\\hat{N} \\cdot \\hat{H})^{n}") + " with " +

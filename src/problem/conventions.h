@@ -7,8 +7,14 @@ namespace shadestep {
 // A shading technique, or the given data and what is worked out from them before any
 // technique starts (the unit light and eye vectors): the part of a derivation a step is in.
 // Lighting is the illumination model at a single point with a given normal, no polygon.
-enum class Technique { Given, Flat, Gouraud, Phong, Lighting };
-const char* technique_name(Technique t);  // "given", "flat", "gouraud", "phong", "lighting"
+// Screen and Barycentric are where P is found from its coordinates or weights, before any
+// technique starts, like Given.
+enum class Technique { Given, Screen, Barycentric, Flat, Gouraud, Phong, Lighting };
+const char* technique_name(Technique t);  // "given", "screen", "barycentric", "flat", …
+// Whether steps of t are worked out from the data before any technique starts.
+inline bool before_techniques(Technique t) {
+  return t == Technique::Given || t == Technique::Screen || t == Technique::Barycentric;
+}
 
 // Which end of an interpolation gets which weight.
 enum class Weights {

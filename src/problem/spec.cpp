@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "problem/error.h"
@@ -19,6 +21,8 @@ const char* technique_name(Technique t) {
     case Technique::Gouraud: return "gouraud";
     case Technique::Phong: return "phong";
     case Technique::Lighting: return "lighting";
+    case Technique::Screen: return "screen";
+    case Technique::Barycentric: return "barycentric";
   }
   return "";
 }
@@ -90,7 +94,8 @@ constexpr size_t kMaxNameLength = 32;  // characters (code points), not bytes
 constexpr size_t kMaxItems = 1000;  // faces, vertices: far beyond any exercise
 constexpr size_t kMaxLights = 16;   // each light adds steps at every lit point
 constexpr double kMinAttenuation = 1e-6;  // the least d + K
-const std::vector<std::string> kPointKeys{"name", "normal", "position", "face", "edges", "span_ratio"};
+const std::vector<std::string> kPointKeys{"name",       "normal", "position",    "face",     "edges",
+                                          "span_ratio", "screen", "barycentric", "centroid", "edge_names"};
 
 // A face, vertex or point name. It becomes part of step ids such as gouraud.NdotL_A@2,
 // so it may not hold the "." and "@" that separate their parts.
@@ -164,6 +169,145 @@ std::vector<JsonReader> items(const JsonReader& r, size_t min_size, const std::s
   std::vector<JsonReader> out;
   for (size_t i = 0; i < n; ++i) out.push_back(r.at(i));
   return out;
+}
+
+// The names of Q and R for a point placed by its coordinates or weights: "edge_names", or Q
+// and R. Like every name they are unique.
+std::array<std::string, 2> edge_point_names(const JsonReader& pt, const Problem& p) {
+  std::array<std::string, 2> names{"Q", "R"};
+  if (pt.has("edge_names")) {
+    const JsonReader en = pt.at("edge_names");
+    if (!en.value().is_array() || en.value().size() != 2) en.expected("two names [Q, R]");
+    for (size_t i = 0; i < 2; ++i) {
+      names[i] = en.at(i).string();
+      if (names[i].empty() || utf8_length(names[i]) > kMaxNameLength || names[i].find_first_of("@.") != std::string::npos) {
+        en.at(i).expected(fmt::format("a name of 1 to {} characters, without \"@\" or \".\"", kMaxNameLength));
+      }
+    }
+  }
+  for (size_t i = 0; i < 2; ++i) {
+    bool taken = names[i] == p.point.name || (i == 1 && names[1] == names[0]);
+    for (const auto& f : p.faces) taken = taken || f.name == names[i];
+    for (const auto& v : p.vertices) taken = taken || v.name == names[i];
+    if (taken) {
+      const JsonReader at = pt.has("edge_names") ? pt.at("edge_names").at(i) : pt;
+      at.fail(fmt::format("the edge point would be named {}, which is taken; name Q and R with \"edge_names\"",
+                          quote(names[i])));
+    }
+  }
+  return names;
+}
+
+// The three vertices a "screen" or "barycentric" object names, each a vertex of the problem,
+// in the order of "vertices"; `extra` is the one other key allowed (P's own name, in screen).
+std::array<std::string, 3> three_vertices(const JsonReader& r, const Problem& p, const std::string& extra) {
+  std::vector<std::string> names, known;
+  for (const auto& v : p.vertices) known.push_back(v.name);
+  if (!r.value().is_object()) r.expected("an object");
+  for (const auto& [key, value] : r.value().items()) {
+    if (key == extra) continue;
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      r.at(key).fail(fmt::format("no vertex is named {}{}", quote(key), did_you_mean(key, known)));
+    }
+  }
+  for (const auto& v : p.vertices) {
+    if (r.has(v.name)) names.push_back(v.name);
+  }
+  if (names.size() != 3) r.fail(fmt::format("expected three vertices of the triangle, got {}", names.size()));
+  return {names[0], names[1], names[2]};
+}
+
+// P placed by its screen coordinates: the scan line through it, the two edges it meets, Q on
+// the left one and R on the right, and the ratios, as tests/reference/README.md sets out.
+void place_on_screen(const JsonReader& pt, Problem& p) {
+  SamplePoint& s = p.point;
+  const JsonReader sc = pt.at("screen");
+  s.triangle = three_vertices(sc, p, s.name);
+  for (size_t i = 0; i < 3; ++i) {
+    const auto c = sc.at(s.triangle[i]).numbers(2);
+    s.screen[i] = {c[0], c[1]};
+  }
+  const auto c = sc.at(s.name).numbers(2);
+  s.screen_P = {c[0], c[1]};
+  using P2 = std::array<double, 2>;
+  auto sub = [](P2 a, P2 b) { return P2{a[0] - b[0], a[1] - b[1]}; };
+  auto len = [](P2 a) { return std::hypot(a[0], a[1]); };
+  const P2 ab = sub(s.screen[1], s.screen[0]), ac = sub(s.screen[2], s.screen[0]);
+  if (std::fabs(ab[0] * ac[1] - ab[1] * ac[0]) <= 1e-12 * len(ab) * len(ac)) {
+    sc.fail("the three vertices are in one line (or two coincide), so they make no triangle");
+  }
+  // From the top: T, M, B; equal heights leftmost first.
+  std::array<size_t, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return s.screen[a][1] != s.screen[b][1] ? s.screen[a][1] > s.screen[b][1] : s.screen[a][0] < s.screen[b][0];
+  });
+  const size_t T = order[0], M = order[1], B = order[2];
+  const double y = s.screen_P[1];
+  const JsonReader at_P = sc.at(s.name);
+  auto outside = [&] {
+    at_P.fail(fmt::format("{} at ({}, {}) lies outside the triangle {}{}{}", s.name, s.screen_P[0], y, s.triangle[0],
+                          s.triangle[1], s.triangle[2]));
+  };
+  if (y > s.screen[T][1] + 1e-9 || y < s.screen[B][1] - 1e-9) outside();
+  // The scan line of the middle vertex belongs to the upper part; a horizontal edge is never one of the two.
+  const bool upper = s.screen[T][1] > s.screen[M][1] && y >= s.screen[M][1];
+  std::array<std::array<size_t, 2>, 2> edges = upper ? std::array<std::array<size_t, 2>, 2>{{{T, M}, {T, B}}}
+                                                     : std::array<std::array<size_t, 2>, 2>{{{M, B}, {T, B}}};
+  // Left and right in the middle of the two edges' common heights, where they are apart.
+  const double lo = std::max(s.screen[edges[0][1]][1], s.screen[edges[1][1]][1]);
+  const double hi = std::min(s.screen[edges[0][0]][1], s.screen[edges[1][0]][1]);
+  auto x_at = [&](const std::array<size_t, 2>& e, double at) {
+    const P2 u = s.screen[e[0]], l = s.screen[e[1]];
+    return u[0] + (u[1] - at) / (u[1] - l[1]) * (l[0] - u[0]);
+  };
+  if (x_at(edges[0], (lo + hi) / 2) > x_at(edges[1], (lo + hi) / 2)) std::swap(edges[0], edges[1]);
+  const auto names = edge_point_names(pt, p);
+  double x[2];
+  for (size_t i = 0; i < 2; ++i) {
+    const P2 u = s.screen[edges[i][0]], l = s.screen[edges[i][1]];
+    const double ratio = std::clamp((u[1] - y) / (u[1] - l[1]), 0.0, 1.0);
+    x[i] = u[0] + ratio * (l[0] - u[0]);
+    s.edges[i] = {names[i], s.triangle[edges[i][0]], s.triangle[edges[i][1]], ratio, sc.pointer()};
+  }
+  if (s.screen_P[0] < x[0] - 1e-9 || s.screen_P[0] > x[1] + 1e-9) outside();
+  s.span_ratio = x[1] > x[0] ? std::clamp((s.screen_P[0] - x[0]) / (x[1] - x[0]), 0.0, 1.0) : 0;
+  s.placement = Placement::Screen;
+}
+
+// P = αA + βB + γC: the scan line through P parallel to BC meets AB at Q and AC at R, with
+// AQ/AB = AR/AC = β + γ and QP/QR = γ/(β + γ); A is the first of the three in "vertices".
+void place_by_weights(const JsonReader& pt, Problem& p) {
+  SamplePoint& s = p.point;
+  if (pt.has("centroid")) {
+    const JsonReader c = pt.at("centroid");
+    if (!c.value().is_boolean() || !c.value().get<bool>()) c.expected("true");
+    if (p.vertices.size() != 3) {
+      c.fail(fmt::format("the centroid is of a triangle, and the problem has {} vertices", p.vertices.size()));
+    }
+    for (size_t i = 0; i < 3; ++i) s.triangle[i] = p.vertices[i].name;
+    s.barycentric = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  } else {
+    const JsonReader w = pt.at("barycentric");
+    s.triangle = three_vertices(w, p, "");
+    double sum = 0;
+    for (size_t i = 0; i < 3; ++i) {
+      s.barycentric[i] = w.at(s.triangle[i]).number_at_least(0, "a weight ≥ 0");
+      sum += s.barycentric[i];
+    }
+    if (std::fabs(sum - 1) > 1e-9) w.fail(fmt::format("the weights add up to {}, not 1", sum));
+  }
+  const auto names = edge_point_names(pt, p);
+  const double bc = s.barycentric[1] + s.barycentric[2];
+  const std::string pointer = pt.pointer() + (pt.has("centroid") ? "/centroid" : "/barycentric");
+  s.edges[0] = {names[0], s.triangle[0], s.triangle[1], bc, pointer};
+  s.edges[1] = {names[1], s.triangle[0], s.triangle[2], bc, pointer};
+  s.span_ratio = bc > 0 ? s.barycentric[2] / bc : 0;
+  s.placement = Placement::Barycentric;
+}
+
+void place_point(const JsonReader& pt, Problem& p) {
+  if (pt.has("screen")) place_on_screen(pt, p);
+  else place_by_weights(pt, p);
 }
 
 }  // namespace
@@ -321,12 +465,24 @@ Problem parse_problem(const json& document, const std::string& file) {
     }
   }
 
+  if (root.has("techniques")) {
+    p.techniques.clear();
+    const std::vector<std::string> all{"flat", "gouraud", "phong"};
+    std::set<std::string> chosen;
+    for (const auto& t : items(root.at("techniques"), 1, "an array of techniques")) {
+      if (!chosen.insert(t.choice(all)).second) t.fail("technique listed twice");
+    }
+    for (Technique t : {Technique::Flat, Technique::Gouraud, Technique::Phong}) {
+      if (chosen.count(technique_name(t))) p.techniques.push_back(t);  // always in this order
+    }
+  }
+
   const JsonReader pt = root.at("point");
   pt.require_object(kPointKeys);
   p.point.name = read_name(pt);
   claim(pt, p.point.name);
   if (single) {
-    for (const char* key : {"face", "edges", "span_ratio"}) {
+    for (const char* key : {"face", "edges", "span_ratio", "screen", "barycentric", "centroid", "edge_names"}) {
       if (pt.has(key)) pt.at(key).fail(fmt::format("a single point with a \"normal\" lies on no polygon, so leave {} out", quote(key)));
     }
     p.point.normal = pt.at("normal").nonzero_vec3();
@@ -336,7 +492,21 @@ Problem parse_problem(const json& document, const std::string& file) {
     if (pt.has("position")) {
       pt.at("position").fail("a point on a polygon is placed by its ratios; give the vertices their positions instead");
     }
-    p.point.face = read_reference(pt.at("face"), face_names, "face");
+    const int forms = pt.has("edges") + pt.has("screen") + pt.has("barycentric") + pt.has("centroid");
+    if (forms != 1) {
+      pt.fail("a point on a polygon needs exactly one of \"edges\" (with \"span_ratio\"), \"screen\", "
+              "\"barycentric\" or \"centroid\"");
+    }
+    const bool flat = std::find(p.techniques.begin(), p.techniques.end(), Technique::Flat) != p.techniques.end();
+    if (pt.has("face") || flat || pt.has("edges")) p.point.face = read_reference(pt.at("face"), face_names, "face");
+  }
+  if (!single && !pt.has("edges")) {
+    for (const char* key : {"span_ratio"}) {
+      if (pt.has(key)) pt.at(key).fail("\"span_ratio\" goes with \"edges\"; here the ratios follow from where P is");
+    }
+    place_point(pt, p);
+  } else if (!single) {
+    if (pt.has("edge_names")) pt.at("edge_names").fail("the edge points are named in \"edges\" itself");
     const JsonReader edges = pt.at("edges");
     if (!edges.value().is_array() || edges.value().size() != 2) edges.expected("an array of two edge points");
     for (size_t i = 0; i < 2; ++i) {
@@ -368,18 +538,6 @@ Problem parse_problem(const json& document, const std::string& file) {
     }
   }
 
-  if (root.has("techniques")) {
-    p.techniques.clear();
-    const std::vector<std::string> all{"flat", "gouraud", "phong"};
-    std::set<std::string> chosen;
-    for (const auto& t : items(root.at("techniques"), 1, "an array of techniques")) {
-      if (!chosen.insert(t.choice(all)).second) t.fail("technique listed twice");
-    }
-    for (Technique t : {Technique::Flat, Technique::Gouraud, Technique::Phong}) {
-      if (chosen.count(technique_name(t))) p.techniques.push_back(t);  // always in this order
-    }
-  }
-
   if (root.has("conventions")) {
     const JsonReader c = root.at("conventions");
     c.require_object({"weights", "vertex_normals", "specular"});
@@ -388,6 +546,13 @@ Problem parse_problem(const json& document, const std::string& file) {
       p.vertex_normals = c.at("vertex_normals").choice({"sum", "unit-sum"}) == "unit-sum"
                              ? VertexNormals::UnitSum : VertexNormals::Sum;
     }
+  }
+
+  // Coordinates and weights fix each end's weight: the interpolation is the linear one, and
+  // the derivation says that the notes' convention, if asked for, does not apply.
+  if (p.point.placement != Placement::Ratios && p.weights == Weights::Notes) {
+    p.weights = Weights::Linear;
+    p.notes_weights_ignored = true;
   }
 
   if (root.has("precision")) {

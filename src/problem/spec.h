@@ -72,10 +72,21 @@ struct EdgePoint {
 // The point being shaded, between two edge points on one scan line, or a single point
 // with its own normal and no polygon (then face, edges and span_ratio are unused).
 // Screen coordinates and several points per problem will come as other ways to fill it.
+// How P is placed on a polygon: by the ratios of format 1, by its screen coordinates (the
+// scan line through P meets two edges of a triangle), or by barycentric weights.
+enum class Placement { Ratios, Screen, Barycentric };
+
 struct SamplePoint {
   std::string name, face;
+  // Q and R, however P was placed; from Screen and Barycentric the parser fills them in (each
+  // edge from its upper vertex to its lower one, Q on the left), ratios included.
   std::array<EdgePoint, 2> edges;
   double span_ratio = 0;  // QP/QR
+  Placement placement = Placement::Ratios;
+  std::array<std::string, 3> triangle;    // Screen, Barycentric: the three vertices
+  std::array<std::array<double, 2>, 3> screen{};  // Screen: each one's (x, y), y upwards
+  std::array<double, 2> screen_P{};               // and P's
+  std::array<double, 3> barycentric{};            // Barycentric: the weight of each one
   std::optional<Vec3> normal;  // lighting at a single point: the normal there, as given
   std::optional<Vec3> position;  // and where it is, when a point light or the eye's position needs it
   std::string pointer = "/point";
@@ -97,6 +108,7 @@ struct Problem {
   SamplePoint point;
   std::vector<Technique> techniques{Technique::Flat, Technique::Gouraud, Technique::Phong};
   Weights weights = Weights::Linear;
+  bool notes_weights_ignored = false;  // the notes' weights were asked for P placed by coordinates
   VertexNormals vertex_normals = VertexNormals::Sum;
   Specular specular = Specular::Phong;
   bool components = false;  // the ambient, diffuse and specular terms as steps of their own
