@@ -131,8 +131,8 @@ TEST_CASE("A single point's polygon keys are bad input, each with its pointer", 
   CHECK(parse_error(text) == "t.json: /point/normal: expected 3 numbers, got \"up\"");
   json neither = point_problem();
   neither["point"].erase("normal");
-  CHECK(parse_error(neither) == "t.json: /point: a point needs a \"normal\" (the light at a single point) or a \"face\" "
-                                "and \"edges\" (a point on a polygon)");
+  CHECK(parse_error(neither) == "t.json: /point: a point needs a \"normal\" (the light at a single point), or \"edges\", "
+                                "\"screen\", \"barycentric\" or \"centroid\" (a point on a polygon)");
   json typo = point_problem();
   typo["point"]["normals"] = typo["point"]["normal"];
   typo["point"].erase("normal");

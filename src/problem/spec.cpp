@@ -339,10 +339,12 @@ Problem parse_problem(const json& document, const std::string& file) {
       }
     }
   } else if (root.has("point") && root.at("point").value().is_object() && !root.at("point").has("face") &&
-             !root.at("point").has("edges")) {
+             !root.at("point").has("edges") && !root.at("point").has("screen") &&
+             !root.at("point").has("barycentric") && !root.at("point").has("centroid")) {
     root.at("point").require_object(kPointKeys);  // a misspelt "normal" is named as such
     root.at("point").fail(
-        "a point needs a \"normal\" (the light at a single point) or a \"face\" and \"edges\" (a point on a polygon)");
+        "a point needs a \"normal\" (the light at a single point), or \"edges\", \"screen\", \"barycentric\" or "
+        "\"centroid\" (a point on a polygon)");
   }
 
   std::vector<std::string> face_names;

@@ -31,7 +31,8 @@ std::string link_target(const std::string& path) {
 }  // namespace
 
 std::string markdown_figure(const Problem& p, const std::string& path) {
-  return "![Polygon " + markdown_escape(p.point.face) + " with the scan line through " + markdown_escape(p.point.edges[0].name) +
+  const std::string polygon = p.point.face.empty() ? "The triangle" : "Polygon " + markdown_escape(p.point.face);
+  return "![" + polygon + " with the scan line through " + markdown_escape(p.point.edges[0].name) +
          ", " + markdown_escape(p.point.name) + " and " + markdown_escape(p.point.edges[1].name) + "](" + link_target(path) + ")";
 }
 
