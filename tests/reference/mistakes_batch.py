@@ -10,7 +10,16 @@ mistake, which took most of the suite's time.
 import json
 import sys
 
+import scanline_reference
 import shading_reference
+
+
+def solve(path, mistake):
+    """What the reference prints for the problem at path (issue 9's placements included)."""
+    with open(path) as fh:
+        out = scanline_reference.solve_problem(json.load(fh), mistake=mistake)
+    out.pop("located", None)
+    return out
 
 
 def main():
@@ -20,7 +29,7 @@ def main():
     unknown = [m for m in mistakes if m not in shading_reference.MISTAKES]
     if unknown:
         sys.exit(f"mistakes_batch.py: unknown mistake {', '.join(unknown)}")
-    out = {p: {m: shading_reference.solve_file(p, mistake=m) for m in mistakes} for p in problems}
+    out = {p: {m: solve(p, m) for m in mistakes} for p in problems}
     json.dump(out, sys.stdout)
     print()
 

@@ -17,6 +17,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 
 import shading_reference as ref  # noqa: E402
+import scanline_reference  # noqa: E402
 
 MISTAKES = ["unnormalized-normal", "unnormalized-view", "unnormalized-light", "swapped-weights",
             "missing-ambient", "reflection-sign", "missing-exponent", "unclamped-specular",
@@ -25,7 +26,10 @@ VARIANTS = [{}, {"carry": "displayed"}, {"weights": "linear"}, {"weights": "note
 
 
 def problem_files(folder):
-    return sorted(glob.glob(os.path.join(ROOT, folder, "*.json")))
+    """The problems of folder that this reference solves: those placing P by screen
+    coordinates or weights are scanline_reference.py's (test_scanline_reference.py)."""
+    paths = sorted(glob.glob(os.path.join(ROOT, folder, "*.json")))
+    return [p for p in paths if p.endswith("published.json") or not scanline_reference.uses_issue9(load(p))]
 
 
 def load(path):
