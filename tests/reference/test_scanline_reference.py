@@ -491,7 +491,9 @@ class CliAndCompareTest(unittest.TestCase):
             self.assertEqual(set(out) - {"located"}, {"steps", "results", "kinds"})
             self.assertEqual(set(out["steps"]), set(out["kinds"]))
         # A problem that uses nothing of issue 9 prints exactly what shading_reference prints.
-        for path in sorted(glob.glob(os.path.join(ROOT, "problems", "*.json")))[:4]:
+        format_one = [p for p in sorted(glob.glob(os.path.join(ROOT, "problems", "*.json")))
+                      if not scan.uses_issue9(json.load(open(p)))]
+        for path in format_one[:4]:
             proc = subprocess.run([sys.executable, os.path.join(HERE, "shading_reference.py"), path],
                                   capture_output=True, text=True, check=True)
             self.assertEqual(self.run_ref(path), json.loads(proc.stdout))
