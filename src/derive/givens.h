@@ -2,6 +2,8 @@
 // the techniques share.
 #pragma once
 
+#include <algorithm>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,7 +22,7 @@ struct Givens {
   QuantityId Ia = 0, ka = 0, kd = 0, ks = 0, n = 0, d = 0, K = 0;
   QuantityId a0 = 0, a1 = 0, a2 = 0; // attenuation by the distance to a point light, when given
   std::map<std::string, QuantityId> position;  // a vertex's position, where the problem needs positions
-  QuantityId u = 0, w = 0, t = 0;    // AQ/AB, BR/BC, QP/QR, as the notes name them
+  QuantityId u = 0, w = 0, t = 0;    // AQ/AB, BR/BC, QP/QR: given, or found from where P is (placement.h)
   std::map<std::string, QuantityId> normal;  // a face's normal (given or by Newell) or a vertex's given normal
   bool specular = true;              // a specular term, not zero in every channel
   bool blinn = false;                // the specular term by Blinn's halfway vector
@@ -31,6 +33,18 @@ struct Givens {
     return it == position.end() ? 0 : it->second;
   }
 };
+
+// Binds a datum of the problem, read from the numbers at `pointers` (a vector's pointer covers
+// its three numbers). Data the file wrote as expressions ("1/sqrt(3)") print rounded in the
+// formulas, as results do; Given prints them as written.
+inline QuantityId bind(DerivationBuilder& b, const Problem& p, const StepId& id, std::string symbol, Value v,
+                std::initializer_list<std::string> pointers) {
+  const QuantityId q = b.given(id, std::move(symbol), v);
+  if (std::any_of(pointers.begin(), pointers.end(), [&](const std::string& at) { return p.has_expression(at); })) {
+    b.mark_written(q);
+  }
+  return q;
+}
 
 namespace quantities {
 

@@ -15,9 +15,7 @@ namespace q = quantities;
 
 QuantityId given_number(DerivationBuilder& b, const Problem& p, Kind kind, Place place, const std::string& at,
                         const std::string& symbol, double value, const std::string& pointer) {
-  const QuantityId id = b.given({Technique::Given, kind, place, at}, symbol, Value::number(value));
-  if (p.has_expression(pointer)) b.mark_written(id);
-  return id;
+  return bind(b, p, {Technique::Given, kind, place, at}, symbol, Value::number(value), {pointer});
 }
 
 void say_weights_are_linear(DerivationBuilder& b, const Problem& p) {
@@ -94,8 +92,9 @@ void place_by_weights(DerivationBuilder& b, const Problem& p, Givens& g) {
   const bool centroid = s.barycentric[0] == 1.0 / 3 && s.barycentric[1] == 1.0 / 3 && s.barycentric[2] == 1.0 / 3;
   QuantityId w[3];
   for (size_t i = 0; i < 3; ++i) {
-    w[i] = b.given({Technique::Given, Kind::Bary, Place::Vertex, s.triangle[i]}, kGreek[i], Value::number(s.barycentric[i]));
-    if (centroid || p.has_expression(s.pointer + "/barycentric/" + s.triangle[i])) b.mark_written(w[i]);
+    w[i] = bind(b, p, {Technique::Given, Kind::Bary, Place::Vertex, s.triangle[i]}, kGreek[i],
+                Value::number(s.barycentric[i]), {s.pointer + "/barycentric/" + s.triangle[i]});
+    if (centroid) b.mark_written(w[i]);  // 1/3, shown rounded
   }
   const std::string& A = s.triangle[0];
   const std::string &B = s.triangle[1], &C = s.triangle[2];
@@ -136,9 +135,7 @@ void place_point(DerivationBuilder& b, const Problem& p, Givens& g) {
     case Placement::Barycentric: place_by_weights(b, p, g); break;
     case Placement::Ratios: {
       auto ratio = [&](Kind kind, const char* symbol, double value, const std::string& pointer) {
-        const QuantityId id = b.given({Technique::Given, kind, Place::None, ""}, symbol, Value::number(value));
-        if (p.has_expression(pointer)) b.mark_written(id);
-        return id;
+        return bind(b, p, {Technique::Given, kind, Place::None, ""}, symbol, Value::number(value), {pointer});
       };
       g.u = ratio(Kind::u, "u", p.point.edges[0].ratio, p.point.edges[0].pointer + "/ratio");
       g.w = ratio(Kind::w, "w", p.point.edges[1].ratio, p.point.edges[1].pointer + "/ratio");

@@ -35,18 +35,6 @@ Problem apply_options(Problem p, const SolveOptions& o) {
 
 namespace {
 
-// Binds a datum of the problem, read from the numbers at `pointers` (a vector's pointer covers
-// its three numbers). Data the file wrote as expressions ("1/sqrt(3)") print rounded in the
-// formulas, as results do; Given prints them as written.
-QuantityId bind(DerivationBuilder& b, const Problem& p, const StepId& id, std::string symbol, Value v,
-                std::initializer_list<std::string> pointers) {
-  const QuantityId q = b.given(id, std::move(symbol), v);
-  if (std::any_of(pointers.begin(), pointers.end(), [&](const std::string& at) { return p.has_expression(at); })) {
-    b.mark_written(q);
-  }
-  return q;
-}
-
 QuantityId given(DerivationBuilder& b, const Problem& p, Kind kind, std::string symbol, Value v, const std::string& pointer,
                  int light = 0) {
   return bind(b, p, {Technique::Given, kind, Place::None, "", light}, std::move(symbol), v, {pointer});
