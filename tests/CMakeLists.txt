@@ -83,6 +83,9 @@ add_test(NAME pdf.failure
 add_test(NAME latex.template
   COMMAND ${LATEX_CHECK} template $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}/examples/course-frame.tex.mustache
           ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json)
+# --pictures in LaTeX: included by a relative path, typeset, as a fragment and straight to a PDF.
+add_test(NAME latex.pictures
+  COMMAND ${LATEX_CHECK} pictures $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}/problems/diamond-lamp-and-eye.json)
 # The checker on the notes' own numbers for Rogers' example, verdict by verdict.
 add_test(NAME check.notes-rogers
   COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_notes.py $<TARGET_FILE:shadestep>

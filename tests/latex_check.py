@@ -17,6 +17,10 @@ pdflatex, pdftotext and xmllint). Usage: latex_check.py CHECK SHADESTEP [ARGS...
       writes none and links none.
   template SHADESTEP FRAME PROBLEM   a lecturer's own frame (--template) with its preamble
       and header typesets cleanly around the problem, and the header shows.
+  pictures SHADESTEP PROBLEM   --pictures with LaTeX: a document written to another folder
+      loads graphicx, includes the three PNGs by relative paths and typesets with them (the
+      PDF holds 3 images and the caption after the results); so does a fragment; -o FILE.pdf
+      embeds them.
   pdf-failure SHADESTEP PROBLEM   a LaTeX error, or no pdflatex, exits 2 with one line naming
       the output and the first LaTeX error, and leaves no PDF and no temporary folder.
 """
@@ -282,6 +286,49 @@ def check_pdf_failure(binary, problem):
     print("ok: failed runs exit 2 with the LaTeX error and leave nothing behind")
 
 
+def image_count(pdf):
+    """How many images the PDF holds (pdfimages -list: two lines of heading, one per image;
+    an image with an alpha channel lists its soft mask as a second, 'smask')."""
+    lines = run(["pdfimages", "-list", pdf]).stdout.splitlines()[2:]
+    return sum(1 for line in lines if line.split()[2] == "image")
+
+
+def check_pictures(binary, problem):
+    """--pictures in LaTeX: a document in another folder includes the PNGs by relative path and
+    typesets; a fragment lists graphicx; -o FILE.pdf embeds them."""
+    stem = os.path.splitext(os.path.basename(problem))[0]
+    with tempfile.TemporaryDirectory() as folder:
+        notes, pics = os.path.join(folder, "notes"), os.path.join(folder, "pics")
+        os.makedirs(notes)
+        def solve_to(name, *args):
+            out = os.path.join(notes, name)
+            proc = run([binary, "solve", problem, "--pictures", pics, "-o", out, *args])
+            if proc.returncode != 0:
+                fail(f"solve --pictures -o {out} exited {proc.returncode}: {proc.stderr.strip()}")
+            with open(out, encoding="utf-8") as f:
+                return f.read()
+        tex = solve_to("solution.tex", "--format", "tex")
+        for t in ("flat", "gouraud", "phong"):
+            if not os.path.exists(os.path.join(pics, f"{stem}-{t}.png")):
+                fail(f"no {t} picture in {pics}")
+        link = f"{{../pics/{stem}-phong.png}}"
+        if "\\usepackage{graphicx}" not in tex or link not in tex:
+            fail(f"the LaTeX does not load graphicx and include {link}")
+        pdf = typeset(tex, notes, "solution")
+        if image_count(pdf) != 3:
+            fail(f"the PDF holds {image_count(pdf)} images, not the 3 pictures")
+        text = " ".join(run(["pdftotext", pdf, "-"]).stdout.split())
+        caption = "Polygon D A C as each technique shades it, at one scale"
+        if caption not in text.split("Results", 1)[-1]:
+            fail(f"the PDF does not show {caption!r} after the results")
+        typeset(fragment_wrapper(solve_to("body.tex", "--fragment")), notes, "fragment")
+        pdf = os.path.join(folder, "direct.pdf")
+        proc = run([binary, "solve", problem, "--pictures", pics, "-o", pdf])
+        if proc.returncode != 0 or image_count(pdf) != 3:
+            fail(f"solve --pictures -o {pdf}: exit {proc.returncode} {proc.stderr.strip()!r}, not 3 images")
+    print("ok: the pictures are included, typeset, and embedded in a PDF")
+
+
 def check_template(binary, frame, problem):
     tex = solve(binary, [problem, "--format", "tex", "--template", frame, "--date", "Week 7"])
     with tempfile.TemporaryDirectory() as folder:
@@ -306,6 +353,8 @@ def main():
         check_svg(binary, rest[0])
     elif check == "pdf-failure":
         check_pdf_failure(binary, rest[0])
+    elif check == "pictures":
+        check_pictures(binary, rest[0])
     elif check == "template":
         check_template(binary, rest[0], rest[1])
     else:

@@ -362,3 +362,70 @@ TEST_CASE("a 200 by 200 triangle is drawn in a few seconds at most, sanitized or
   CHECK(pics.width == 201);
   CHECK(seconds < 5.0);  // 0.03 s in the plain build
 }
+
+TEST_CASE("solve --pictures writes the PNGs and links them from the Markdown") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "shadestep-pictures-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "notes");
+  const std::string diamond = source_path("problems/diamond-lamp-and-eye.json");
+  const std::string md = (dir / "notes" / "d.md").string(), pics = (dir / "pics").string();
+
+  const auto r = run({"solve", diamond, "--pictures", pics, "-o", md});
+  CHECK(r.status == 0);
+  CHECK(r.err.empty());
+  const std::string text = read_file(md);
+  CHECK(text.find("| Flat | Gouraud | Phong |") != std::string::npos);
+  for (const char* t : {"flat", "gouraud", "phong"}) {
+    const std::string name = std::string("diamond-lamp-and-eye-") + t + ".png";
+    CHECK(text.find("](../pics/" + name + ")") != std::string::npos);
+    const Png png = read_png(read_file(dir / "pics" / name));
+    CHECK(png.width == 249);  // 240 pixels for the 2 units of AC, 8 of margin and the last
+  }
+  // After the results: the pictures show the answer.
+  CHECK(text.find("| Flat |") > text.find("## Results"));
+
+  SECTION("a problem with no positions or a single point gets a note and no picture") {
+    const auto none = run({"solve", source_path("problems/rogers-surface.json"), source_path("problems/cyan-lacquer-at-a-point.json"),
+                           "--pictures", (dir / "none").string(), "-o", (dir / "none.md").string()});
+    CHECK(none.status == 0);
+    CHECK(none.err.find("rogers-surface.json: no pictures: vertex A has no \"position\"\n") != std::string::npos);
+    CHECK(none.err.find("cyan-lacquer-at-a-point.json: no pictures: a single point lies on no polygon\n") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "none"));
+    CHECK(read_file(dir / "none.md").find(".png") == std::string::npos);
+  }
+  SECTION("a folder that cannot be written is one line, exit 2, and no output is left") {
+    fs::create_directories(dir / "ro");
+    std::ofstream(dir / "ro" / "blocker") << "a file, not a folder";
+    const auto bad = run({"solve", diamond, "--pictures", (dir / "ro" / "blocker").string(), "-o", (dir / "bad.md").string()});
+    CHECK(bad.status == 2);
+    CHECK(bad.err.find('\n') == bad.err.size() - 1);
+    CHECK(bad.err.find("cannot create the folder for the pictures") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "bad.md"));
+  }
+  SECTION("--out-dir writes each problem's pictures beside its output's links") {
+    const auto batch = run({"solve", diamond, "--out-dir", (dir / "keys").string(), "--pictures", (dir / "keypics").string()});
+    CHECK(batch.status == 0);
+    CHECK(fs::exists(dir / "keypics" / "diamond-lamp-and-eye-phong.png"));
+    CHECK(read_file(dir / "keys" / "diamond-lamp-and-eye.md").find("](../keypics/diamond-lamp-and-eye-phong.png)") !=
+          std::string::npos);
+  }
+  SECTION("misuse") {
+    const auto json = run({"solve", diamond, "--format", "json", "--pictures", pics});
+    CHECK(json.status == 2);
+    CHECK(json.err == "shadestep: --pictures is for Markdown and LaTeX, which show the pictures; the JSON derivation has none\n");
+    const auto statement = run({"solve", diamond, "--part", "statement", "--pictures", pics});
+    CHECK(statement.status == 2);
+    CHECK(statement.err == "shadestep: --pictures shows the answer, which --part statement leaves out\n");
+  }
+  SECTION("LaTeX includes them with graphicx") {
+    const auto tex = run({"solve", diamond, "--format", "tex", "--pictures", pics, "-o", (dir / "notes" / "d.tex").string()});
+    CHECK(tex.status == 0);
+    const std::string latex = read_file(dir / "notes" / "d.tex");
+    CHECK(latex.find("\\usepackage{graphicx}") != std::string::npos);
+    CHECK(latex.find("\\includegraphics[width=0.3\\linewidth]{../pics/diamond-lamp-and-eye-gouraud.png}") != std::string::npos);
+    const auto plain = run({"solve", diamond, "--format", "tex"});
+    CHECK(plain.out.find("graphicx") == std::string::npos);
+  }
+  fs::remove_all(dir);
+}

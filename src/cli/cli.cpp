@@ -14,6 +14,7 @@
 #include "render/figure.h"
 #include "cli/output_file.h"
 #include "render/pdf.h"
+#include "render/picture.h"
 #include "render/render_json.h"
 #include "render/render_latex.h"
 #include "render/render_markdown.h"
@@ -41,6 +42,7 @@ struct SolveArgs {
   bool fragment = false;
   Part part = Part::Both;
   std::string figures;
+  std::string pictures;
   std::optional<std::string> title, course, date;
   CLI::Option* format_option = nullptr;
 };
@@ -66,6 +68,9 @@ void add_solve(CLI::App& app, SolveArgs& a) {
                    {{"statement", Part::Statement}, {"solution", Part::Solution}, {"both", Part::Both}})
       ->default_str("both");
   solve->add_option("--figures", a.figures, "Markdown: write one SVG figure per problem into this folder and link it");
+  solve->add_option("--pictures", a.pictures,
+                    "Write PNG pictures of P's polygon shaded by each technique into this folder (STEM-flat.png, "
+                    "…), linked or included with the solution");
   solve->add_option("--title", a.title, "Title of the document (default: the problem's, or a set's)");
   solve->add_option("--course", a.course, "Course line under the title");
   solve->add_option("--date", a.date, "Date line under the title");
@@ -118,9 +123,64 @@ std::string relative_link(const std::string& path, const std::string& output) {
   return fs::absolute(path).lexically_normal().lexically_relative(base.lexically_normal()).generic_string();
 }
 
-// The document of the solved problems in a's format, each figure linked as seen from `output`.
+// A problem's pictures (--pictures): drawn, as PNGs, and where they go.
+struct DrawnPictures {
+  Pictures pictures;
+  std::vector<std::string> paths, pngs;
+};
+
+// The pictures of each problem (from files[i]), to be written to stems[i] + "-flat.png", ….
+// A problem that cannot be drawn (no positions, a single point) has none, and a note on err
+// says why.
+std::vector<std::optional<DrawnPictures>> draw_all(const std::vector<std::string>& files,
+                                                   const std::vector<std::string>& stems,
+                                                   const std::vector<Problem>& problems,
+                                                   const std::vector<Derivation>& derivations, std::ostream& err) {
+  std::vector<std::optional<DrawnPictures>> out(problems.size());
+  if (stems.empty()) return out;
+  for (size_t i = 0; i < problems.size(); ++i) {
+    std::string why;
+    const std::optional<PicturePolygon> polygon = picture_polygon(problems[i], &why);
+    if (!polygon) {
+      err << (files[i] == "-" ? "<stdin>" : files[i]) << ": no pictures: " << why << "\n";
+      continue;
+    }
+    DrawnPictures drawn{draw_pictures(problems[i], derivations[i], *polygon), {}, {}};
+    for (size_t k = 0; k < drawn.pictures.pictures.size(); ++k) {
+      drawn.paths.push_back(stems[i] + "-" + technique_name(drawn.pictures.pictures[k].technique) + ".png");
+      drawn.pngs.push_back(picture_png(drawn.pictures, k));
+    }
+    out[i] = std::move(drawn);
+  }
+  return out;
+}
+
+// Writes every picture; if one cannot be written, removes those written and rethrows.
+void write_pictures(const SolveArgs& a, const std::vector<std::optional<DrawnPictures>>& drawn,
+                    const std::vector<std::string>& inputs) {
+  if (std::none_of(drawn.begin(), drawn.end(), [](const auto& d) { return d.has_value(); })) return;
+  std::vector<std::string> written;
+  try {
+    create_folder(a.pictures, "pictures");
+    for (const auto& d : drawn) {
+      if (!d) continue;
+      for (size_t k = 0; k < d->paths.size(); ++k) {
+        write_file_atomically(d->paths[k], d->pngs[k], inputs);
+        written.push_back(d->paths[k]);
+      }
+    }
+  } catch (const InputError&) {
+    std::error_code ec;
+    for (const auto& w : written) fs::remove(w, ec);
+    throw;
+  }
+}
+
+// The document of the solved problems in a's format, each figure and picture linked as seen
+// from `output` (for a PDF, pictures by their name in the folder pdflatex runs in).
 std::string render(const SolveArgs& a, const std::vector<Problem>& problems, const std::vector<Derivation>& derivations,
-                   const std::vector<std::string>& svgs, const std::string& output) {
+                   const std::vector<std::string>& svgs, const std::string& output,
+                   const std::vector<std::optional<DrawnPictures>>& pictures = {}) {
   if (a.format == Format::Json) {
     if (derivations.size() == 1) return derivation_json(derivations[0]).dump(2) + "\n";
     nlohmann::json all = nlohmann::json::array();
@@ -137,7 +197,16 @@ std::string render(const SolveArgs& a, const std::vector<Problem>& problems, con
     } else if (!svgs.empty()) {
       figure = markdown_figure(problems[i], relative_link(svgs[i], output));
     }
-    entries.push_back({&problems[i], &derivations[i], figure});
+    std::string drawn;
+    if (i < pictures.size() && pictures[i]) {
+      std::vector<std::string> links;
+      for (const auto& path : pictures[i]->paths) {
+        links.push_back(ends_with(output, ".pdf") ? fs::path(path).filename().string() : relative_link(path, output));
+      }
+      drawn = a.format == Format::Tex ? latex_pictures(pictures[i]->pictures, links, derivations[i].decimals())
+                                      : markdown_pictures(pictures[i]->pictures, links, derivations[i].decimals());
+    }
+    entries.push_back({&problems[i], &derivations[i], figure, drawn});
   }
   DocumentOptions document;
   document.part = a.part;
@@ -165,6 +234,8 @@ int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err
   std::vector<std::string> inputs = a.files;
   inputs.push_back(a.template_path);
   int status = kExitOk;
+  // The pictures' stems are made unique over the whole batch, as the outputs' are.
+  const std::vector<std::string> stems = a.pictures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.pictures, "");
   for (size_t i = 0; i < a.files.size(); ++i) {
     try {
       std::vector<Derivation> derivations;
@@ -173,7 +244,11 @@ int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err
       if (!svg.empty() && has_figure(problems[0])) {
         write_file_atomically(svg[0], figure_svg(figure_layout(problems[0])), inputs);
       }
-      write_file_atomically(outputs[i], render(a, problems, derivations, svg, outputs[i]), inputs);
+      const auto pictures = stems.empty() ? std::vector<std::optional<DrawnPictures>>(1)
+                                          : draw_all({a.files[i]}, {stems[i]}, problems, derivations, err);
+      const std::string content = render(a, problems, derivations, svg, outputs[i], pictures);
+      write_pictures(a, pictures, inputs);
+      write_file_atomically(outputs[i], content, inputs);
     } catch (const InputError& e) {
       err << e.what() << "\n";
       status = kExitBadInput;
@@ -195,6 +270,12 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
   if (!a.figures.empty() && a.format == Format::Tex) {
     throw UsageError("--figures is for Markdown; LaTeX draws each figure in TikZ inside the document");
   }
+  if (!a.pictures.empty() && a.format == Format::Json) {
+    throw UsageError("--pictures is for Markdown and LaTeX, which show the pictures; the JSON derivation has none");
+  }
+  if (!a.pictures.empty() && a.part == Part::Statement) {
+    throw UsageError("--pictures shows the answer, which --part statement leaves out");
+  }
   if (!a.out_dir.empty() && !a.output.empty()) {
     throw UsageError("--out-dir writes one file per problem; -o writes them all into one: give one of them");
   }
@@ -212,23 +293,33 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
 
   const std::vector<std::string> svgs =
       a.figures.empty() || a.format != Format::Markdown ? std::vector<std::string>{} : paths_by_stem(a.files, a.figures, ".svg");
-  std::string content = render(a, problems, derivations, svgs, a.output);
+  const auto pictures = draw_all(a.files, a.pictures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.pictures, ""),
+                                 problems, derivations, err);
+  std::string content = render(a, problems, derivations, svgs, a.output, pictures);
   if (a.format == Format::Json) {
     emit(content, a.output, inputs, out);
     return kExitOk;
   }
-  if (pdf) content = typeset_pdf(content, a.output);
+  if (pdf) {
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const auto& d : pictures) {
+      for (size_t k = 0; d && k < d->paths.size(); ++k) files.emplace_back(fs::path(d->paths[k]).filename().string(), d->pngs[k]);
+    }
+    content = typeset_pdf(content, a.output, files);
+  }
   // The document first, then its figures: a failure before (bad input, a LaTeX error, an
   // output that cannot be written) leaves no figure behind, and a figure that cannot be
   // written takes the document that links it away again.
   const bool to_file = !a.output.empty() && a.output != "-";
-  if (to_file || a.figures.empty()) emit(content, a.output, inputs, out);
-  if (!a.figures.empty()) {
+  const bool beside = !a.figures.empty() || !a.pictures.empty();  // files the document links
+  if (to_file || !beside) emit(content, a.output, inputs, out);
+  if (beside) {
     try {
-      create_folder(a.figures, "figures");
-      for (size_t i = 0; i < problems.size(); ++i) {
+      if (!a.figures.empty()) create_folder(a.figures, "figures");
+      for (size_t i = 0; i < problems.size() && !a.figures.empty(); ++i) {
         if (has_figure(problems[i])) write_file_atomically(svgs[i], figure_svg(figure_layout(problems[i])), inputs);
       }
+      write_pictures(a, pictures, inputs);
     } catch (const InputError&) {
       if (to_file) fs::remove(a.output);
       throw;

@@ -81,6 +81,7 @@ nlohmann::json document_set_data(const std::vector<DocumentProblem>& problems, c
     data["number"] = std::to_string(i + 1);
     if (set) data["heading"] = "Problem " + std::to_string(i + 1) + ": " + data["title"].get<std::string>();
     if (!problems[i].figure.empty()) data["figure"] = problems[i].figure;
+    if (!problems[i].pictures.empty()) data["pictures"] = problems[i].pictures;
     doc["problems"].push_back(std::move(data));
   }
   // A single problem's keys are at the top as well, so a template written for one problem

@@ -38,6 +38,7 @@ struct DocumentProblem {
   const Problem* problem;
   const Derivation* derivation;
   std::string figure;
+  std::string pictures = {};  // the pictures of the shading (--pictures), with the solution; "" for none
 };
 
 // The template data of one solved problem:
@@ -49,7 +50,7 @@ nlohmann::json document_data(const Problem& p, const Derivation& d, const TextFo
 
 // The template data of a whole document: title, course, date, set (several problems),
 // statement_part, solution_part, and problems[], each document_data with number,
-// heading ("Problem 2: title", in a set only) and figure. A single problem's keys are also
+// heading ("Problem 2: title", in a set only), figure and pictures. A single problem's keys are also
 // copied to the top, for templates written for one problem.
 nlohmann::json document_set_data(const std::vector<DocumentProblem>& problems, const DocumentOptions& o,
                                  const TextFormat& f);

@@ -65,8 +65,14 @@ std::string first_latex_error(const std::string& log) {
   return "";
 }
 
-std::string typeset_pdf(const std::string& latex, const std::string& output) {
+std::string typeset_pdf(const std::string& latex, const std::string& output,
+                        const std::vector<std::pair<std::string, std::string>>& files) {
   const TempFolder folder(output);
+  for (const auto& [name, bytes] : files) {
+    std::ofstream out(folder.path() / name, std::ios::binary);
+    out << bytes;
+    if (!out) throw InputError(output, "", "cannot write " + name + " in " + folder.path().string());
+  }
   const fs::path tex = folder.path() / "document.tex";
   {
     std::ofstream out(tex, std::ios::binary);

@@ -1,6 +1,9 @@
 #include "render/render_latex.h"
 
+#include <algorithm>
 #include <cctype>
+
+#include "problem/error.h"
 
 #include "text/latex.h"
 #include "render/templates.h"
@@ -118,6 +121,24 @@ std::string latex_equation(const EquationForms& forms) {
   return out + "\n\\end{align*}";
 }
 
+std::string latex_pictures(const Pictures& pics, const std::vector<std::string>& paths, int decimals) {
+  std::string columns, images, labels;
+  for (size_t k = 0; k < pics.pictures.size(); ++k) {
+    const std::string& path = paths.at(k);
+    for (unsigned char c : path) {
+      if (!std::isalnum(c) && c != '/' && c != '.' && c != '-' && c != '_' && c != '+') {
+        throw InputError(path, "", "LaTeX cannot include a picture whose path has this character; give --pictures a plain folder name");
+      }
+    }
+    columns += "c";
+    images += (k ? " & " : "") + std::string("\\includegraphics[width=0.3\\linewidth]{") + path + "}";
+    labels += (k ? " & " : "") + latex_escape_text(picture_label(pics.pictures[k].technique));
+  }
+  return "\\begin{center}\n\\begin{tabular}{@{}" + columns + "@{}}\n" + images + " \\\\\n" + labels +
+         "\n\\end{tabular}\n\n\\smallskip\n\\textit{" + latex_escape_text(picture_caption(pics, decimals)) +
+         "}\n\\end{center}";
+}
+
 TextFormat latex_format() {
   return TextFormat{latex_escape_text, [](const std::string& m) { return "$" + m + "$"; }, [](const Derivation& d, const Step& s) { return latex_equation(d, s); }};
 }
@@ -127,6 +148,10 @@ std::string render_latex(const std::vector<DocumentProblem>& problems, const Doc
   nlohmann::json data = document_set_data(problems, o, latex_format());
   std::string packages;
   for (const auto& p : kLatexPackages) packages += "%   " + p + "\n";
+  // \includegraphics for the pictures, when a problem has them.
+  const bool graphicx = std::any_of(problems.begin(), problems.end(), [](const DocumentProblem& p) { return !p.pictures.empty(); });
+  if (graphicx) packages += "%   \\usepackage{graphicx}\n";
+  data["graphicx"] = graphicx;
   data["packages"] = packages;
   const std::string body =
       render_template("templates/latex/problems.tex.mustache", fragment ? template_path : std::nullopt, data);

@@ -8,6 +8,7 @@
 
 #include "derive/derivation.h"
 #include "document/document.h"
+#include "render/picture.h"
 
 namespace shadestep {
 
@@ -32,5 +33,11 @@ TextFormat latex_format();
 // problems alone, template_path replacing problems.tex.mustache.
 std::string render_latex(const std::vector<DocumentProblem>& problems, const DocumentOptions& o, bool fragment,
                          const std::optional<std::string>& template_path = std::nullopt);
+
+// The LaTeX that includes the pictures written to `paths` (\includegraphics, graphicx; as
+// the folder pdflatex runs in sees them), side by side over their labels, and the caption.
+// A path LaTeX cannot take as it is (a space, %, #, {, }, ~, \ or anything outside ASCII)
+// is an InputError naming it.
+std::string latex_pictures(const Pictures& pictures, const std::vector<std::string>& paths, int decimals);
 
 }  // namespace shadestep

@@ -35,6 +35,17 @@ std::string markdown_figure(const Problem& p, const std::string& path) {
          ", " + markdown_escape(p.point.name) + " and " + markdown_escape(p.point.edges[1].name) + "](" + link_target(path) + ")";
 }
 
+std::string markdown_pictures(const Pictures& pics, const std::vector<std::string>& paths, int decimals) {
+  std::string head = "|", rule = "|", row = "|";
+  for (size_t k = 0; k < pics.pictures.size(); ++k) {
+    const std::string label = picture_label(pics.pictures[k].technique);
+    head += " " + label + " |";
+    rule += ":-:|";
+    row += " ![" + label + " shading](" + link_target(paths.at(k)) + ") |";
+  }
+  return head + "\n" + rule + "\n" + row + "\n\n*" + markdown_escape(picture_caption(pics, decimals)) + "*";
+}
+
 std::string render_markdown(const std::vector<DocumentProblem>& problems, const DocumentOptions& o,
                             const std::optional<std::string>& template_path) {
   std::string out = render_template("templates/markdown/solution.md.mustache", template_path,

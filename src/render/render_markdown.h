@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "document/document.h"
+#include "render/picture.h"
 
 namespace shadestep {
 
@@ -16,5 +17,9 @@ std::string render_markdown(const std::vector<DocumentProblem>& problems, const 
 
 // The Markdown that shows a figure written to `path` (relative to the Markdown file).
 std::string markdown_figure(const Problem& p, const std::string& path);
+
+// The Markdown that shows the pictures written to `paths` (relative to the Markdown file),
+// side by side in a table headed by the techniques, with the caption under them.
+std::string markdown_pictures(const Pictures& pictures, const std::vector<std::string>& paths, int decimals);
 
 }  // namespace shadestep
