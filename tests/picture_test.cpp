@@ -429,3 +429,21 @@ TEST_CASE("solve --pictures writes the PNGs and links them from the Markdown") {
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("a triangle on the screen is drawn as the problem places it, and P's pixel is the derivation's") {
+  const Problem p = shadestep::testing::load("rogers-on-the-screen.json");
+  const Derivation d = solve(p);
+  const auto poly = picture_polygon(p);
+  REQUIRE(poly);
+  REQUIRE(poly->screen.size() == 3);
+  CHECK(poly->names[1] == "B");
+  CHECK(poly->screen[1].x == 10);
+  CHECK(poly->screen[1].y == 20);
+  PictureShader shade(p, d, *poly);
+  // P = (9.5, 14): the corner weights there are P's barycentric ones, so Gouraud and Phong
+  // give gouraud.I_P and phong.I_P (the coordinates interpolate linearly, as the pictures do).
+  const auto w = corner_weights(*poly, {9.5, 14});
+  REQUIRE(w);
+  CHECK(shade.intensity(Technique::Gouraud, *w).num() == Approx(shadestep::testing::value_of(d, "gouraud.I_P")).margin(1e-12));
+  CHECK(shade.intensity(Technique::Phong, *w).num() == Approx(shadestep::testing::value_of(d, "phong.I_P")).margin(1e-12));
+}

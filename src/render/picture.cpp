@@ -43,6 +43,16 @@ Value weighted(size_t n, const std::vector<double>& w, Get get) {
 std::optional<PicturePolygon> picture_polygon(const Problem& p, std::string* why) {
   if (p.single_point()) return cannot_draw("a single point lies on no polygon", why);
   PicturePolygon poly;
+  if (p.point.placement == Placement::Screen) {  // the triangle as the problem draws it
+    for (size_t i = 0; i < 3; ++i) {
+      poly.names.push_back(p.point.triangle[i]);
+      poly.screen.push_back({p.point.screen[i][0], p.point.screen[i][1]});
+    }
+    if (!p.needs_positions().empty()) {
+      for (const auto& name : poly.names) poly.positions.push_back(*p.vertex(name).position);
+    }
+    return poly;
+  }
   poly.names = p.edge_vertices();
   if (poly.names.size() < 3) {
     return cannot_draw("P's edges have fewer than three vertices between them", why);
@@ -55,7 +65,7 @@ std::optional<PicturePolygon> picture_polygon(const Problem& p, std::string* why
   }
   // The plane's normal: the sum of the normals of every three of the vertices, each turned
   // to the front of the face P lies in (for four vertices in any order).
-  const Vec3 front = p.face(p.point.face).normal;
+  const Vec3 front = p.point.face.empty() ? Vec3{} : p.face(p.point.face).normal;  // none without flat shading
   Vec3 normal{};
   double extent = 0;
   for (size_t i = 0; i < at.size(); ++i) {
