@@ -8,12 +8,9 @@
 #include <vector>
 
 #include "derive/derivation.h"
+#include "problem/limits.h"  // kMaxAnswers
 
 namespace shadestep {
-
-// A submission holds at most this many answers: far more than any derivation has steps,
-// and few enough that a hostile file cannot make the report enormous.
-inline constexpr size_t kMaxAnswers = 10000;
 
 struct Submission {
   std::string file;

@@ -11,6 +11,7 @@
 #include "cli/choices.h"
 #include "cli/cli_check.h"
 #include "problem/error.h"
+#include "problem/limits.h"
 #include "render/figure.h"
 #include "cli/output_file.h"
 #include "render/pdf.h"
@@ -42,6 +43,7 @@ struct SolveArgs {
   Part part = Part::Both;
   std::string figures;
   std::optional<std::string> title, course, date;
+  size_t max_output = kMaxOutputBytes;
   CLI::Option* format_option = nullptr;
 };
 
@@ -69,6 +71,7 @@ void add_solve(CLI::App& app, SolveArgs& a) {
   solve->add_option("--title", a.title, "Title of the document (default: the problem's, or a set's)");
   solve->add_option("--course", a.course, "Course line under the title");
   solve->add_option("--date", a.date, "Date line under the title");
+  add_max_output(solve, a.max_output);
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -77,6 +80,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 void emit(const std::string& content, const std::string& output, const std::vector<std::string>& inputs,
           std::ostream& out) {
+  check_output_size(output, content);
   if (output.empty() || output == "-") out << content;
   else write_file_atomically(output, content, inputs);
 }
@@ -217,7 +221,10 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
     emit(content, a.output, inputs, out);
     return kExitOk;
   }
-  if (pdf) content = typeset_pdf(content, a.output);
+  if (pdf) {
+    check_output_size(a.output, content);  // the LaTeX: pdflatex is not given more than the limit either
+    content = typeset_pdf(content, a.output);
+  }
   // The document first, then its figures: a failure before (bad input, a LaTeX error, an
   // output that cannot be written) leaves no figure behind, and a figure that cannot be
   // written takes the document that links it away again.
@@ -276,6 +283,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return kExitBadInput;
   }
 
+  set_max_output_bytes(app.got_subcommand("solve") ? solve_args.max_output : check_args.max_output);
   try {
     if (app.got_subcommand("solve")) return run_solve(solve_args, out, err);
     if (app.got_subcommand("check")) return run_check(check_args, out);

@@ -30,6 +30,7 @@ void add_check(CLI::App& app, CheckArgs& a) {
   check->add_option("--tolerance", a.tolerance,
                     "abs:A, rel:R, sigfigs:S, decimals:K or rounding:K (overrides the problem)");
   check->add_option("--gradebook", a.gradebook, "Mark every submission and write one CSV row for each to this file");
+  add_max_output(check, a.max_output);
 }
 
 namespace {
@@ -79,6 +80,7 @@ int run_check(const CheckArgs& a, std::ostream& out) {
     const Report report = marker.mark(marker.load(a.submissions[0]));
     const std::string content = a.format == CheckArgs::Format::Json ? check_json(marker, report).dump(2) + "\n"
                                                    : check_markdown(marker, report);
+    check_output_size(a.output, content);
     if (a.output.empty() || a.output == "-") out << content;
     else write_file_atomically(a.output, content, {a.problem, a.submissions[0]});
     return report.passed() ? kExitOk : kExitWrongAnswers;

@@ -1,9 +1,12 @@
 // The `check` subcommand: marks students' answers against a problem's derivation.
 #pragma once
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+#include "problem/limits.h"
 
 namespace CLI {
 class App;
@@ -19,9 +22,11 @@ struct CheckArgs {
   std::string output;
   std::string tolerance;
   std::string gradebook;
+  size_t max_output = kMaxOutputBytes;  // --max-output
 };
 
-// Adds `check PROBLEM ANSWERS… [--format md|json] [-o OUT] [--tolerance SPEC] [--gradebook CSV]`.
+// Adds `check PROBLEM ANSWERS… [--format md|json] [-o OUT] [--tolerance SPEC] [--gradebook CSV]
+// [--max-output BYTES]`.
 void add_check(CLI::App& app, CheckArgs& args);
 
 // Runs it: 0 when every required step of every submission is correct or follow-through,

@@ -8,15 +8,70 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "problem/error.h"
+#include "problem/limits.h"
+#include "text/quote.h"
 
 namespace shadestep {
 
 namespace fs = std::filesystem;
 
+namespace {
+size_t max_output = kMaxOutputBytes;
+
+// "100000000", "512KiB", "200MiB", "1GiB" (K, M and G alone mean the same), or nothing.
+std::optional<size_t> parse_bytes(const std::string& text) {
+  size_t digits = 0;
+  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+  if (digits == 0 || digits > 12) return std::nullopt;
+  const size_t number = std::stoull(text.substr(0, digits));
+  const std::string unit = text.substr(digits);
+  int shift = -1;
+  if (unit.empty() || unit == "B") shift = 0;
+  else if (unit == "K" || unit == "KiB") shift = 10;
+  else if (unit == "M" || unit == "MiB") shift = 20;
+  else if (unit == "G" || unit == "GiB") shift = 30;
+  if (shift < 0 || number == 0) return std::nullopt;
+  return number << shift;
+}
+
+std::string size_text(size_t bytes) {
+  return bytes % (1u << 20) == 0 ? fmt::format("{} MiB", bytes >> 20) : fmt::format("{} bytes", bytes);
+}
+}  // namespace
+
+void add_max_output(CLI::App* subcommand, size_t& max_bytes) {
+  subcommand
+      ->add_option("--max-output", max_bytes,
+                   fmt::format("Refuse to write any one output larger than this (default {} MiB)", kMaxOutputBytes >> 20))
+      ->transform(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const std::optional<size_t> bytes = parse_bytes(value);
+            if (!bytes) return "expected a number of bytes of at least 1, such as 100000000 or 200MiB, got " + quote(value);
+            value = std::to_string(*bytes);
+            return "";
+          },
+          "BYTES"));
+}
+
+void set_max_output_bytes(size_t max_bytes) { max_output = max_bytes; }
+size_t max_output_bytes() { return max_output; }
+
+void check_output_size(const std::string& output, const std::string& content) {
+  if (content.size() <= max_output) return;
+  throw InputError(output.empty() || output == "-" ? "<stdout>" : output, "",
+                   fmt::format("the output would be {} bytes, more than the limit of {}; --max-output BYTES raises it",
+                               content.size(), size_text(max_output)));
+}
+
 void write_file_atomically(const std::string& path, const std::string& content,
                            const std::vector<std::string>& inputs) {
+  check_output_size(path, content);
   std::error_code ec;
   for (const auto& input : inputs) {
     if (input != "-" && fs::equivalent(path, input, ec)) {

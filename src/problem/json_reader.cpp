@@ -71,7 +71,7 @@ json parse_json_text(const std::string& text, const std::string& file) {
   std::vector<OpenValue> open;
   json::parser_callback_t limit = [&open](int depth, json::parse_event_t event, json& parsed) {
     using E = json::parse_event_t;
-    if (depth > kMaxJsonDepth && (event == E::object_start || event == E::array_start)) throw TooDeep{};
+    if (depth >= kMaxJsonDepth && (event == E::object_start || event == E::array_start)) throw TooDeep{};
     auto element_done = [&open] {
       if (!open.empty() && !open.back().object) ++open.back().index;
     };
@@ -122,7 +122,7 @@ std::string read_input_file(const std::string& path) {
     while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
       text.append(buffer, static_cast<size_t>(in.gcount()));
       if (text.size() > kMaxInputBytes) {
-        throw InputError(name, "", fmt::format("larger than {} MiB", kMaxInputBytes >> 20));
+        throw InputError(name, "", fmt::format("the file is larger than {} MiB, the most shadestep reads", kMaxInputBytes >> 20));
       }
     }
     if (in.bad()) throw InputError(name, "", "cannot be read");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "math/vec.h"
+#include "problem/limits.h"
 #include "problem/exact_number.h"
 
 namespace shadestep {
@@ -19,11 +20,8 @@ using nlohmann::json;
 // kMaxJsonDepth become an InputError naming `file` with the line and column.
 json parse_json_text(const std::string& text, const std::string& file);
 
-// Reads a whole file ("-" is standard input), refusing anything over kMaxInputBytes.
+// Reads a whole file ("-" is standard input), refusing anything over kMaxInputBytes (limits.h).
 std::string read_input_file(const std::string& path);
-
-inline constexpr int kMaxJsonDepth = 64;
-inline constexpr size_t kMaxInputBytes = 64u << 20;
 
 // Every input number must lie within ±kMaxMagnitude: enough for any exercise, and far
 // enough from overflow that no sum of squares of them can become infinite.

@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <set>
 
 #include "problem/error.h"
 #include "problem/json_reader.h"
+#include "problem/limits.h"
 #include "problem/suggest.h"
 #include "text/quote.h"
 #include "text/utf8.h"
@@ -87,7 +89,6 @@ bool Problem::has_expression(const std::string& pointer) const {
 namespace {
 
 constexpr size_t kMaxNameLength = 32;  // characters (code points), not bytes
-constexpr size_t kMaxItems = 1000;  // faces, vertices: far beyond any exercise
 constexpr size_t kMaxLights = 16;   // each light adds steps at every lit point
 constexpr double kMinAttenuation = 1e-6;  // the least d + K
 const std::vector<std::string> kPointKeys{"name", "normal", "position", "face", "edges", "span_ratio"};
@@ -138,7 +139,7 @@ Face read_face(const JsonReader& r) {
     f.given = Face::Given::Vertices;
     const JsonReader vs = r.at("vertices");
     const size_t n = vs.array_size(3, "an array of at least 3 points [x, y, z]");
-    if (n > kMaxItems) vs.fail(fmt::format("more than {} points", kMaxItems));
+    if (n > kMaxCorners) vs.fail(fmt::format("{} points; a face has at most {}", n, kMaxCorners));
     for (size_t i = 0; i < n; ++i) f.corners.push_back(vs.at(i).vec3());
     Vec3 newell{};  // Σ P_i × P_(i+1): twice the vector area, zero for a degenerate polygon
     for (size_t i = 0; i < n; ++i) newell = newell + cross(f.corners[i], f.corners[(i + 1) % n]);
@@ -158,9 +159,11 @@ Value intensity(const JsonReader& r) {
   return Value::colour(rgb);
 }
 
-std::vector<JsonReader> items(const JsonReader& r, size_t min_size, const std::string& what) {
+// The elements of an array of at least min_size and at most max_size (limits.h) `kind`.
+std::vector<JsonReader> items(const JsonReader& r, size_t min_size, const std::string& what, size_t max_size,
+                              const std::string& kind) {
   const size_t n = r.array_size(min_size, what);
-  if (n > kMaxItems) r.fail(fmt::format("more than {} entries", kMaxItems));
+  if (n > max_size) r.fail(fmt::format("{} {}; at most {} are read", n, kind, max_size));
   std::vector<JsonReader> out;
   for (size_t i = 0; i < n; ++i) out.push_back(r.at(i));
   return out;
@@ -202,14 +205,14 @@ Problem parse_problem(const json& document, const std::string& file) {
   }
 
   std::vector<std::string> face_names;
-  for (const auto& fr : single ? std::vector<JsonReader>{} : items(root.at("faces"), 1, "an array of at least one face")) {
+  for (const auto& fr : single ? std::vector<JsonReader>{} : items(root.at("faces"), 1, "an array of at least one face", kMaxFaces, "faces")) {
     p.faces.push_back(read_face(fr));
     claim(fr, p.faces.back().name);
     face_names.push_back(p.faces.back().name);
   }
 
   std::vector<std::string> vertex_names;
-  for (const auto& vr : single ? std::vector<JsonReader>{} : items(root.at("vertices"), 1, "an array of vertices")) {
+  for (const auto& vr : single ? std::vector<JsonReader>{} : items(root.at("vertices"), 1, "an array of vertices", kMaxVertices, "vertices")) {
     vr.require_object({"name", "faces", "normal", "position"});
     Vertex v;
     v.name = read_name(vr);
@@ -220,7 +223,7 @@ Problem parse_problem(const json& document, const std::string& file) {
       v.normal = vr.at("normal").nonzero_vec3();
     } else {
       const JsonReader fs = vr.at("faces");
-      for (const auto& f : items(fs, 1, "an array of the names of the faces that meet there")) {
+      for (const auto& f : items(fs, 1, "an array of the names of the faces that meet there", kMaxFaces, "faces")) {
         const std::string name = read_reference(f, face_names, "face");
         if (std::find(v.faces.begin(), v.faces.end(), name) != v.faces.end()) {
           f.fail(fmt::format("face {} is listed twice", quote(name)));
@@ -237,7 +240,7 @@ Problem parse_problem(const json& document, const std::string& file) {
   if (lights.value().is_array() && lights.value().size() > kMaxLights) {
     lights.fail(fmt::format("more than {} lights; an exercise needs a few", kMaxLights));
   }
-  for (const auto& lr : items(lights, 1, "an array of at least one light")) {
+  for (const auto& lr : items(lights, 1, "an array of at least one light", kMaxLights, "lights")) {
     lr.require_object({"direction", "position", "intensity"});
     if (lr.has("direction") == lr.has("position")) {
       lr.fail("a light needs exactly one of \"direction\" (a light at infinity) or \"position\" (a point light)");
@@ -372,7 +375,7 @@ Problem parse_problem(const json& document, const std::string& file) {
     p.techniques.clear();
     const std::vector<std::string> all{"flat", "gouraud", "phong"};
     std::set<std::string> chosen;
-    for (const auto& t : items(root.at("techniques"), 1, "an array of techniques")) {
+    for (const auto& t : items(root.at("techniques"), 1, "an array of techniques", SIZE_MAX, "techniques")) {
       if (!chosen.insert(t.choice(all)).second) t.fail("technique listed twice");
     }
     for (Technique t : {Technique::Flat, Technique::Gouraud, Technique::Phong}) {

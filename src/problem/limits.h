@@ -1,0 +1,28 @@
+// The most shadestep reads and writes. Each is far beyond any exercise, and small enough
+// that a hostile or broken file gets a one-line message naming the limit instead of
+// exhausting the machine. The README lists them.
+#pragma once
+
+#include <cstddef>
+
+namespace shadestep {
+
+// An input file (a problem, an answer file, a template), and the depth of its JSON.
+inline constexpr size_t kMaxInputBytes = 10u << 20;  // 10 MiB
+inline constexpr int kMaxJsonDepth = 64;
+
+// A problem's faces and vertices. A lecturer's mesh exported from a modeller fits in
+// 10,000 of each; a face given by its corners has at most 64 of them.
+inline constexpr size_t kMaxFaces = 10000;
+inline constexpr size_t kMaxVertices = 10000;
+inline constexpr size_t kMaxCorners = 64;
+
+// The entries of an answer file: a derivation has some hundred steps at most, and every
+// entry, known or not, becomes a line of the report.
+inline constexpr size_t kMaxAnswers = 10000;
+
+// Any single output (a document, a figure, a PDF, a report, a gradebook) unless
+// --max-output raises it.
+inline constexpr size_t kMaxOutputBytes = 64u << 20;  // 64 MiB
+
+}  // namespace shadestep

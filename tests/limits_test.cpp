@@ -1,0 +1,176 @@
+// The limits of problem/limits.h: each gets one line that says the limit and exit status 2,
+// just past it, and just at it the input is still read.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "cli/output_file.h"
+#include "problem/error.h"
+#include "problem/json_reader.h"
+#include "problem/limits.h"
+#include "test_support.h"
+
+using namespace shadestep;
+using namespace shadestep::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "shadestep-limits-XXXXXX").string();
+    path = mkdtemp(pattern.data());
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string write(const std::string& name, const std::string& content) const {
+    std::ofstream(path / name, std::ios::binary) << content;
+    return (path / name).string();
+  }
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+const std::string kRogers = source_path("problems/rogers-surface.json");
+
+// n arrays inside one another.
+std::string nested(int n) { return std::string(static_cast<size_t>(n), '[') + std::string(static_cast<size_t>(n), ']'); }
+
+std::string text_error(const std::string& text) {
+  try {
+    parse_json_text(text, "t.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A regular polygon of n corners in the plane z = 0, to 3 places (cos 90° is not 6e-17).
+nlohmann::json polygon(int n) {
+  nlohmann::json corners = nlohmann::json::array();
+  auto round3 = [](double x) { return std::round(x * 1000) / 1000; };
+  for (int k = 0; k < n; ++k) corners.push_back({round3(std::cos(2 * M_PI * k / n)), round3(std::sin(2 * M_PI * k / n)), 0});
+  return corners;
+}
+
+}  // namespace
+
+TEST_CASE("An input file over 10 MiB is refused before it is parsed", "[limits]") {
+  TempDir dir;
+  const std::string problem = read(kRogers);
+  REQUIRE(kMaxInputBytes == 10u << 20);
+  // Padded with spaces to exactly 10 MiB it is read; one byte more and it is not.
+  const std::string at_limit = dir.write("at-limit.json", problem + std::string(kMaxInputBytes - problem.size(), ' '));
+  CHECK(run({"solve", at_limit, "--format", "json"}).status == 0);
+  const std::string over = dir.write("over.json", problem + std::string(kMaxInputBytes + 1 - problem.size(), ' '));
+  const CliResult r = run({"solve", over});
+  CHECK(r.status == 2);
+  CHECK(r.err == over + ": the file is larger than 10 MiB, the most shadestep reads\n");
+  CHECK(r.out == "");
+  // An answer file likewise.
+  const CliResult c = run({"check", kRogers, over});
+  CHECK(c.status == 2);
+  CHECK(c.err == over + ": the file is larger than 10 MiB, the most shadestep reads\n");
+}
+
+TEST_CASE("JSON nested 64 levels deep is read, 65 is refused", "[limits]") {
+  CHECK(text_error(nested(64)) == "");
+  CHECK(text_error(nested(65)) == "t.json: JSON nested deeper than 64 levels");
+  std::string objects;
+  for (int i = 0; i < 65; ++i) objects += R"({"a": )";
+  objects += "1" + std::string(65, '}');
+  CHECK(text_error(objects) == "t.json: JSON nested deeper than 64 levels");
+}
+
+TEST_CASE("More than 10,000 faces or vertices are refused", "[limits]") {
+  nlohmann::json j = simple_problem();
+  for (int i = 2; i <= 10000; ++i) j["faces"].push_back({{"name", "f" + std::to_string(i)}, {"normal", {0, 0, 1}}});
+  REQUIRE(j["faces"].size() == kMaxFaces);
+  CHECK(parse_error(j) == "");
+  j["faces"].push_back({{"name", "one too many"}, {"normal", {0, 0, 1}}});
+  CHECK(parse_error(j) == "t.json: /faces: 10001 faces; at most 10000 are read");
+
+  nlohmann::json v = simple_problem();
+  for (int i = 4; i <= 10001; ++i) v["vertices"].push_back({{"name", "v" + std::to_string(i)}, {"faces", {"1"}}});
+  CHECK(parse_error(v) == "t.json: /vertices: 10001 vertices; at most 10000 are read");
+}
+
+TEST_CASE("A face given by more than 64 corners is refused", "[limits]") {
+  nlohmann::json j = simple_problem();
+  j["faces"][0] = {{"name", "1"}, {"vertices", polygon(64)}};
+  CHECK(parse_error(j) == "");
+  j["faces"][0]["vertices"] = polygon(65);
+  CHECK(parse_error(j) == "t.json: /faces/0/vertices: 65 points; a face has at most 64");
+}
+
+TEST_CASE("An output over --max-output is refused, and nothing is written", "[limits][cli]") {
+  TempDir dir;
+  const std::string full = run({"solve", kRogers}).out;
+  REQUIRE(full.size() > 1000);
+  const std::string size = std::to_string(full.size());
+  const std::string message = "the output would be " + size + " bytes, more than the limit of 1000 bytes; --max-output BYTES raises it\n";
+
+  CliResult r = run({"solve", kRogers, "--max-output", "1000"});
+  CHECK(r.status == 2);
+  CHECK(r.err == "<stdout>: " + message);
+  CHECK(r.out == "");
+  // Just enough, and in a unit.
+  CHECK(run({"solve", kRogers, "--max-output", size}).out == full);
+  CHECK(run({"solve", kRogers, "--max-output", "1MiB"}).out == full);
+  CHECK(run({"solve", kRogers, "--max-output", "1KiB"}).err ==
+        "<stdout>: the output would be " + size + " bytes, more than the limit of 1024 bytes; --max-output BYTES raises it\n");
+  // The limit is the run's: the next run has the default again.
+  CHECK(run({"solve", kRogers}).out == full);
+
+  const std::string out = (dir.path / "rogers.md").string();
+  r = run({"solve", kRogers, "-o", out, "--max-output", "1000"});
+  CHECK(r.status == 2);
+  CHECK(r.err == out + ": " + message);
+  CHECK_FALSE(fs::exists(out));
+
+  // --out-dir: the file too large is reported and skipped.
+  r = run({"solve", kRogers, "--out-dir", (dir.path / "keys").string(), "--max-output", "1000"});
+  CHECK(r.status == 2);
+  CHECK(r.err == (dir.path / "keys" / "rogers-surface.md").string() + ": " + message);
+  CHECK_FALSE(fs::exists(dir.path / "keys" / "rogers-surface.md"));
+
+  // check: the report, and the gradebook.
+  const std::string answers = source_path("tests/answers/notes-rogers.json");
+  r = run({"check", kRogers, answers, "--max-output", "100"});
+  CHECK(r.status == 2);
+  CHECK(r.err.rfind("<stdout>: the output would be ", 0) == 0);
+  CHECK(r.err.find(" bytes, more than the limit of 100 bytes; --max-output BYTES raises it\n") != std::string::npos);
+  const std::string csv = (dir.path / "marks.csv").string();
+  r = run({"check", kRogers, answers, "--gradebook", csv, "--max-output", "10"});
+  CHECK(r.status == 2);
+  CHECK(r.err.rfind(csv + ": the output would be ", 0) == 0);
+  CHECK_FALSE(fs::exists(csv));
+
+  for (const std::string bad : {"0", "abc", "12 MiB", "5TiB", "-1", "99999999999999MiB"}) {
+    r = run({"solve", kRogers, "--max-output", bad});
+    CHECK(r.status == 2);
+    CHECK(r.err == "shadestep: --max-output: expected a number of bytes of at least 1, such as 100000000 or 200MiB, got \"" +
+                       bad + "\"\nRun 'shadestep --help' for usage.\n");
+  }
+}
+
+TEST_CASE("The default output limit is 64 MiB", "[limits]") {
+  set_max_output_bytes(kMaxOutputBytes);
+  REQUIRE(kMaxOutputBytes == 64u << 20);
+  CHECK_NOTHROW(check_output_size("big.md", std::string(kMaxOutputBytes, 'x')));
+  try {
+    check_output_size("big.md", std::string(kMaxOutputBytes + 1, 'x'));
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) ==
+          "big.md: the output would be 67108865 bytes, more than the limit of 64 MiB; --max-output BYTES raises it");
+  }
+}
