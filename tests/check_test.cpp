@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 
 #include "check/checker.h"
@@ -347,4 +348,26 @@ TEST_CASE("unnormalized-light is named at a point light, with the distance it sh
   CHECK(rich_to_plain(v.message) ==
         "You used $L_{D}$ without dividing it by its length, $\\left|L_{D}\\right| = 8.12$. Worked that way, "
         "$\\hat{N}_{D} \\cdot \\hat{L}_{D} = 6.40$; the right value is 0.79.");
+}
+
+// Found by fuzz_problem (tests/fuzz-regressions/problem/key-outside-natural-range*.json):
+// at 0 places with carry: displayed, N̂ and L̂ round to vectors such as (1, 0, 1), their "cosine"
+// is 2, and flat shading's I_P = 154 lay above the most the light can give (9.2). The range
+// was cut to nothing, and the key's own value was marked as the mistake missing-ambient.
+TEST_CASE("The key's own values are correct even where rounding takes them past what the light allows", "[check]") {
+  std::ifstream in(SHADESTEP_SOURCE_DIR "/problems/pyramid-unit-sum.json");
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["precision"] = {{"decimals", 0}, {"carry", "displayed"}};
+  const Marker m(parse_problem(doc, "pyramid.json"));
+  nlohmann::json answers;
+  for (const Technique t : {Technique::Flat, Technique::Gouraud, Technique::Phong}) {
+    answers[technique_name(t)] = std::round(m.key().carried(*m.key().result(t)).num());
+  }
+  CHECK(answers["flat"] == 154);
+  const Report r = m.mark(parse_submission({{"answers", answers}}, "answers.json", m.key(), "P"));
+  for (const char* id : {"flat.I_P", "gouraud.I_P", "phong.I_P"}) {
+    CAPTURE(id);
+    CHECK(verdict(r, id).status == Status::Correct);
+  }
+  CHECK(r.passed());
 }

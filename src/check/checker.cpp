@@ -160,7 +160,10 @@ Ranges Marker::ranges_for(const Derivation& d, const std::map<std::string, Value
                           const Tolerance& tolerance) const {
   if (mistake != Mistake::None) return accepted_ranges(d, tolerance, nullptr);
   const Ranges natural = natural_ranges(d);
-  Ranges r = accepted_ranges(d, tolerance, &natural);
+  // The key itself (no student's numbers bound in) keeps its own values: at 0 places with
+  // carry: displayed a "cosine" of rounded vectors can be 2, and the key's I_P lie above
+  // what the light allows; a student who works as the problem says must still be right.
+  Ranges r = accepted_ranges(d, tolerance, &natural, bound.empty());
   if (tolerance.kind != Tolerance::Kind::Rounding) return r;
   SolveOptions by_hand;
   by_hand.bound = &bound;

@@ -86,7 +86,7 @@ Ranges natural_ranges(const Derivation& d) {
   return out;
 }
 
-Ranges accepted_ranges(const Derivation& d, const Tolerance& t, const Ranges* natural) {
+Ranges accepted_ranges(const Derivation& d, const Tolerance& t, const Ranges* natural, bool keep_values) {
   Ranges ranges(d.quantities().size());
   const int K = t.digits;
   // Each earlier step a formula reads is taken as the student may have written it:
@@ -116,6 +116,10 @@ Ranges accepted_ranges(const Derivation& d, const Tolerance& t, const Ranges* na
     // Cut to what the problem allows (a cosine above 1 is nobody's honest rounding), then
     // widened by how the student writes the value down.
     if (natural) reach = intersect(reach, (*natural)[q]);
+    for (int i = 0; keep_values && i < reach.size(); ++i) {
+      const Interval value(quantity.value[i]);
+      reach[i] = reach[i].lo <= reach[i].hi ? hull(reach[i], value) : value;
+    }
     for (int i = 0; i < reach.size(); ++i) {
       const double v = quantity.value[i];
       if (reach[i].lo > reach[i].hi) continue;  // nothing the problem allows: nothing accepted

@@ -25,8 +25,10 @@ Ranges natural_ranges(const Derivation& d);
 // over intervals in which every earlier step it reads is either its value or that value
 // rounded to K places (given data and the student's own numbers exactly), then the result
 // as written (itself, or rounded to K places or a few more). Under the other tolerances it
-// is the key ± the tolerance. With `natural`, every range is cut to what the problem allows.
-Ranges accepted_ranges(const Derivation& d, const Tolerance& t, const Ranges* natural);
+// is the key ± the tolerance. With `natural`, every range is cut to what the problem allows,
+// but with keep_values never so far that it loses d's own value: for the key, whose
+// conventions (carry: displayed at few places) may take it past what the light allows.
+Ranges accepted_ranges(const Derivation& d, const Tolerance& t, const Ranges* natural, bool keep_values = false);
 
 // a grows to hold b as well (the same kind of value).
 void join(IntervalValue& a, const IntervalValue& b);
