@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SHADESTEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SHADESTEP_FUZZ "Build the libFuzzer targets fuzz/fuzz_problem and fuzz/fuzz_answers (clang)" OFF)
 
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -21,6 +22,15 @@ if(SHADESTEP_SANITIZE)
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s <regex> (used by
   # Catch2) when AddressSanitizer instruments it; the plain build keeps the warning.
   add_compile_options(-Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SHADESTEP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SHADESTEP_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+  endif()
+  # The library is instrumented for libFuzzer's coverage and checked by ASan and UBSan; the
+  # targets link libFuzzer itself (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -49,6 +59,9 @@ add_executable(shadestep src/cli/main.cpp)
 target_link_libraries(shadestep PRIVATE shadestep_core)
 
 include(CTest)
+if(BUILD_TESTING OR SHADESTEP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -8,6 +8,7 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(shadestep_tests main_test.cpp ${TEST_SOURCES})
 list(REMOVE_DUPLICATES TEST_SOURCES)
 target_link_libraries(shadestep_tests PRIVATE shadestep_core Catch2::Catch2)
+target_include_directories(shadestep_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # output_checks.h
 target_compile_definitions(shadestep_tests PRIVATE
   SHADESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADESTEP_BINARY="$<TARGET_FILE:shadestep>")
 add_dependencies(shadestep_tests shadestep)
@@ -89,3 +90,12 @@ add_test(NAME check.notes-rogers
           ${PROJECT_SOURCE_DIR}/problems/rogers-surface.json ${CMAKE_CURRENT_SOURCE_DIR}/answers/notes-rogers.json)
 # The architecture: src/ in folders by layer, no include from a lower layer to a higher one.
 add_test(NAME layers COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.py ${PROJECT_SOURCE_DIR}/src)
+# The fuzz targets (fuzz/) with a plain main(): every seed they start from and every finding
+# so far (tests/fuzz-regressions/) runs through them once, under their checks
+# (fuzz/output_checks.h): no exception but InputError, one-line errors, valid UTF-8, no
+# stand-alone nan or inf. A finding aborts the run.
+add_test(NAME fuzz.problem
+  COMMAND fuzz_problem_replay ${PROJECT_SOURCE_DIR}/problems ${CMAKE_CURRENT_SOURCE_DIR}/latex
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions/problem)
+add_test(NAME fuzz.answers
+  COMMAND fuzz_answers_replay ${CMAKE_CURRENT_SOURCE_DIR}/answers ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions/answers)

@@ -1,0 +1,106 @@
+// libFuzzer target: a problem file, as `shadestep solve` and `shadestep check` read it.
+// Parses it, solves it (under options chosen from a hash of the input), and renders every
+// output: Markdown and LaTeX (both parts, each part alone, a fragment, a set of two), the
+// derivation JSON, the figure in SVG and TikZ; then marks the key's own values against it.
+// Bad input must end in an InputError; see output_checks.h for what else is a finding.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "check/checker.h"
+#include "check/render_check.h"
+#include "derive/solver.h"
+#include "output_checks.h"
+#include "problem/json_reader.h"
+#include "render/figure.h"
+#include "render/render_json.h"
+#include "render/render_latex.h"
+#include "render/render_markdown.h"
+
+using namespace shadestep;
+
+namespace {
+
+const std::string kFile = "fuzz.json";
+
+// The command line's --decimals, --carry and --weights, or none of them, from the input.
+SolveOptions options_for(const std::string& text) {
+  uint32_t h = 2166136261u;  // FNV-1a
+  for (unsigned char c : text) h = (h ^ c) * 16777619u;
+  SolveOptions o;
+  if (h % 4 != 0) return o;  // mostly the problem's own conventions
+  h /= 4;
+  if (h % 12 < 11) o.decimals = static_cast<int>(h % 12);
+  h /= 12;
+  if (h % 3 < 2) o.carry = h % 3 == 0 ? Carry::Exact : Carry::Displayed;
+  h /= 3;
+  if (h % 3 < 2) o.weights = h % 3 == 0 ? Weights::Linear : Weights::Notes;
+  return o;
+}
+
+void render_all(const fuzz::Checks& checks, const Problem& p, const Derivation& d) {
+  std::string figure_md, figure_tex;
+  if (has_figure(p)) {
+    const FigureLayout layout = figure_layout(p);
+    checks.output("figure_svg", figure_svg(layout));
+    figure_tex = figure_tikz(layout);
+    checks.output("figure_tikz", figure_tex);
+    figure_md = markdown_figure(p, "figures/" + p.title + ".svg");
+    checks.output("markdown_figure", figure_md);
+  }
+  checks.json_output("derivation_json", derivation_json(d));
+
+  const std::vector<DocumentProblem> one_md{{&p, &d, figure_md}}, one_tex{{&p, &d, figure_tex}};
+  const std::vector<DocumentProblem> two_md{{&p, &d, figure_md}, {&p, &d, figure_md}};
+  const std::vector<DocumentProblem> two_tex{{&p, &d, figure_tex}, {&p, &d, figure_tex}};
+  for (Part part : {Part::Both, Part::Statement, Part::Solution}) {
+    DocumentOptions o;
+    o.part = part;
+    checks.output("render_markdown", render_markdown(one_md, o));
+    checks.output("render_latex", render_latex(one_tex, o, false));
+    if (part == Part::Both) {
+      checks.output("render_latex fragment", render_latex(one_tex, o, true));
+      o.title = p.title;
+      o.course = p.statement.value_or("");
+      o.date = p.point.name;
+      checks.output("render_markdown set", render_markdown(two_md, o));
+      checks.output("render_latex set", render_latex(two_tex, o, false));
+    }
+  }
+}
+
+// The check of the key's own results: the "checking" object, the tolerance, and reports.
+void mark_key(const fuzz::Checks& checks, Problem p, const Derivation& d) {
+  const Marker marker(std::move(p));
+  nlohmann::json answers = nlohmann::json::object();
+  const nlohmann::json derivation = derivation_json(d);
+  for (const auto& [technique, value] : derivation["results"].items()) answers[technique] = value;
+  const Report report = marker.mark(parse_submission({{"answers", answers}}, "answers.json", marker.key(), marker.problem().point.name));
+  if (!marker.problem().checking.required && !report.passed()) {
+    fuzz::finding("the key's own results do not pass", check_markdown(marker, report));
+  }
+  checks.output("check_markdown", check_markdown(marker, report));
+  checks.json_output("check_json", check_json(marker, report));
+  checks.output("gradebook_csv", gradebook_csv(marker, {{"answers.json", report, ""}}));
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  fuzz::Checks checks(text, kFile);
+  try {
+    const nlohmann::json document = parse_json_text(text, kFile);
+    checks.saw(document);
+    const Problem p = apply_options(parse_problem(document, kFile), options_for(text));
+    const Derivation d = solve(p);
+    validate_checking(p, d);
+    render_all(checks, p, d);
+    mark_key(checks, p, d);
+  } catch (const InputError& e) {
+    checks.error(e);
+  } catch (const std::exception& e) {
+    fuzz::unexpected_exception(e);
+  }
+  return 0;
+}
