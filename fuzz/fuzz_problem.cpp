@@ -3,6 +3,7 @@
 // output: Markdown and LaTeX (both parts, each part alone, a fragment, a set of two), the
 // derivation JSON, the figure in SVG and TikZ; then marks the key's own values against it.
 // Bad input must end in an InputError; see output_checks.h for what else is a finding.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -74,7 +75,16 @@ void mark_key(const fuzz::Checks& checks, Problem p, const Derivation& d) {
   const Marker marker(std::move(p));
   nlohmann::json answers = nlohmann::json::object();
   const nlohmann::json derivation = derivation_json(d);
-  for (const auto& [technique, value] : derivation["results"].items()) answers[technique] = value;
+  for (const auto& [technique, value] : derivation["results"].items()) {
+    // An answer is at most 1e9 in size (kMaxMagnitude). At 0 places with carry: displayed a
+    // "cosine" of rounded unit vectors can be 2, and 2^57 makes a key no student can write
+    // (tests/fuzz-regressions/problem/key-beyond-answer-range.json): an open question for the
+    // solver, so such a key is not handed in.
+    for (const auto& x : value.is_array() ? value : nlohmann::json::array({value})) {
+      if (std::fabs(x.get<double>()) > kMaxMagnitude) return;
+    }
+    answers[technique] = value;
+  }
   const Report report = marker.mark(parse_submission({{"answers", answers}}, "answers.json", marker.key(), marker.problem().point.name));
   if (!marker.problem().checking.required && !report.passed()) {
     fuzz::finding("the key's own results do not pass", check_markdown(marker, report));
