@@ -9,26 +9,13 @@
 #include <sstream>
 
 #include "cli/cli.h"
+#include "test_support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 const std::string kRogers = SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json";
-
-// A fresh folder for one test's files.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("shadestep-check-" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string write(const std::string& name, const std::string& content) const {
-    std::ofstream(path / name, std::ios::binary) << content;
-    return (path / name).string();
-  }
-};
 
 struct Run {
   int status;
@@ -50,7 +37,7 @@ std::string read(const std::string& path) {
 }  // namespace
 
 TEST_CASE("Hostile answer files get one clear line and status 2", "[answers]") {
-  TempDir dir("hostile");
+  shadestep::testing::TempDir dir;
   auto error_for = [&](const std::string& content) {
     const std::string file = dir.write("a.json", content);
     const Run r = check({kRogers, file});
@@ -76,7 +63,7 @@ TEST_CASE("Hostile answer files get one clear line and status 2", "[answers]") {
 }
 
 TEST_CASE("More than 10,000 answer ids are refused without marking them", "[answers][limits]") {
-  TempDir dir("many");
+  shadestep::testing::TempDir dir;
   auto answers = [](int n) {
     std::string big = R"({"answers": {)";
     for (int i = 0; i < n; ++i) big += (i ? "," : "") + ("\"x" + std::to_string(i) + "\": 1");
@@ -96,7 +83,7 @@ TEST_CASE("More than 10,000 answer ids are refused without marking them", "[answ
 }
 
 TEST_CASE("Ids that are no step are reported, not counted, and do not fail the run", "[answers]") {
-  TempDir dir("unknown");
+  shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86, "gouraud": 4.47, "phong": 4.49, "nonsense": [1]}})");
   const Run r = check({kRogers, file, "--format", "json"});
   CHECK(r.status == 0);
@@ -110,7 +97,7 @@ TEST_CASE("Ids that are no step are reported, not counted, and do not fail the r
 }
 
 TEST_CASE("Status 1 when a required step is wrong, 2 for a bad tolerance", "[answers]") {
-  TempDir dir("status");
+  shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86, "gouraud": 4.60, "phong": 4.49}})");
   CHECK(check({kRogers, file}).status == 1);
   CHECK(check({kRogers, file, "--tolerance", "abs:0.2"}).status == 0);
@@ -123,7 +110,7 @@ TEST_CASE("Status 1 when a required step is wrong, 2 for a bad tolerance", "[ans
 }
 
 TEST_CASE("Misused options and a bad --tolerance are the command line's, named before any file", "[answers]") {
-  TempDir dir("usage");
+  shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86}})");
   const std::string missing = (dir.path / "no-such-problem.json").string();
   const Run hex = check({missing, file, "--tolerance", "abs:0x10"});
@@ -143,7 +130,7 @@ TEST_CASE("Misused options and a bad --tolerance are the command line's, named b
 }
 
 TEST_CASE("An answer key from the file is quoted with its escapes", "[answers]") {
-  TempDir dir("quoted");
+  shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86, "flat.I_P": 3.86}})");
   const Run r = check({kRogers, file});
   CHECK(r.err == file + ": /answers/flat.I_P: \"flat\" and \"flat.I_P\" are the same step; give it once\n");
@@ -152,7 +139,7 @@ TEST_CASE("An answer key from the file is quoted with its escapes", "[answers]")
 }
 
 TEST_CASE("A student's name cannot forge a line of the gradebook's summary", "[answers]") {
-  TempDir dir("forged");
+  shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"student": "eve\nalice: 3 of 3", "answers": {}})");
   const Run r = check({kRogers, file, "--gradebook", (dir.path / "g.csv").string()});
   CHECK(r.status == 1);
@@ -160,7 +147,7 @@ TEST_CASE("A student's name cannot forge a line of the gradebook's summary", "[a
 }
 
 TEST_CASE("The gradebook marks every submission and gives a broken one a row that says why", "[answers]") {
-  TempDir dir("gradebook");
+  shadestep::testing::TempDir dir;
   const fs::path subs = dir.path / "subs";
   fs::create_directories(subs);
   std::ofstream(subs / "alice.json") << R"({"student": "alice", "answers": {"flat": 3.86, "gouraud": 4.47, "phong": 4.49}})";
@@ -182,7 +169,7 @@ TEST_CASE("The gradebook marks every submission and gives a broken one a row tha
 }
 
 TEST_CASE("A spreadsheet formula in a student's name is kept as text", "[answers]") {
-  TempDir dir("formula");
+  shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"J({"student": "=HYPERLINK(\"x\",\"y\")", "answers": {}})J");
   const std::string csv = (dir.path / "grades.csv").string();
   CHECK(check({kRogers, file, "--gradebook", csv}).status == 1);
