@@ -13,6 +13,8 @@ target_compile_definitions(shadestep_tests PRIVATE
   SHADESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADESTEP_BINARY="$<TARGET_FILE:shadestep>")
 add_dependencies(shadestep_tests shadestep)
 catch_discover_tests(shadestep_tests)
+# A test case's name with ";" becomes two ctest tests that run nothing (CMake splits lists there).
+add_test(NAME test-names COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_names_check.py ${CMAKE_CURRENT_SOURCE_DIR})
 
 # End-to-end, for every problem a course would set:
 #   golden.*      the Markdown and JSON output, compared with reviewed files in tests/golden/;

@@ -50,7 +50,7 @@ TEST_CASE("P on the screen gives the notes' ratios and the notes' answers", "[pl
   CHECK(d.find_step("screen.u_Q")->remarks[0].find("the notes'") != std::string::npos);
 }
 
-TEST_CASE("P below the middle vertex is on the edges to the bottom one; through a vertex is an end", "[placement]") {
+TEST_CASE("P below the middle vertex is on the edges to the bottom one, and a scan line through a vertex ends there", "[placement]") {
   // y = 3, below A (y = 5): the edges AC (from A, upper, to C) and BC. On AC: (5 − 3)/(5 − 0) = 0.4,
   // x = 0 + 0.4 · 20 = 8; on BC: (20 − 3)/20 = 0.85, x = 10 + 0.85 · 10 = 18.5.
   Derivation d = solve(parse(on_screen(10, 3)));
@@ -69,7 +69,7 @@ TEST_CASE("P below the middle vertex is on the edges to the bottom one; through 
   CHECK(result_of(d, Technique::Gouraud) == Approx(value_of(d, "gouraud.I_B")).margin(1e-12));
 }
 
-TEST_CASE("a horizontal edge is never one of the two; P on it lies between its ends", "[placement]") {
+TEST_CASE("a horizontal edge is never one of the two, and P on it lies between its ends", "[placement]") {
   json j = on_screen(4, 0);
   j["point"]["screen"] = {{"A", {0, 0}}, {"B", {5, 10}}, {"C", {10, 0}}, {"P", {4, 0}}};
   const Derivation d = solve(parse(j));

@@ -169,7 +169,7 @@ TEST_CASE("point lights, eye positions and attenuation: bad inputs", "[point-lig
   CHECK(parse_error(negative) == "t.json: /attenuation/a1: expected a number ≥ 0, got -1");
 }
 
-TEST_CASE("a single point under a point light needs its position; a point on a polygon may not have one",
+TEST_CASE("a single point under a point light needs its position, and a point on a polygon may not have one",
           "[point-light][errors]") {
   // The probe of problems/sphere-probe-blinn-falloff.json: light 5 above P, f = 1/5² = 0.04.
   json j = json::parse(R"({"title": "t", "point": {"name": "P", "normal": [0, 0, 2], "position": [1, 1, 0]},
