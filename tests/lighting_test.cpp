@@ -325,7 +325,8 @@ TEST_CASE("The named mistakes that apply at a point are found there", "[lighting
     SolveOptions o;
     o.mistake = mistake;
     CHECK(result_of(solve(parse(point_problem()), o), Technique::Lighting) == Approx(value));
-    const Verdict& v = verdict(mark(m, json{{"answers", {{"lighting", value}}}}.dump()), "lighting.I_P");
+    const Report r = mark(m, json{{"answers", {{"lighting", value}}}}.dump());
+    const Verdict& v = verdict(r, "lighting.I_P");
     CHECK(v.status == Status::Incorrect);
     REQUIRE(v.mistake);
     CHECK(*v.mistake == mistake);
@@ -339,7 +340,8 @@ TEST_CASE("The named mistakes that apply at a point are found there", "[lighting
   away["material"]["n"] = 3;
   const Marker away_marker(parse(away));
   CHECK(away_marker.key().carried(*away_marker.key().result(Technique::Lighting)).num() == Approx(4.2));
-  const Verdict& unclamped = verdict(mark(away_marker, R"({"answers": {"lighting": 3.34}})"), "lighting.I_P");
+  const Report away_report = mark(away_marker, R"({"answers": {"lighting": 3.34}})");
+  const Verdict& unclamped = verdict(away_report, "lighting.I_P");
   REQUIRE(unclamped.mistake);
   CHECK(*unclamped.mistake == Mistake::UnclampedSpecular);
 
@@ -351,7 +353,8 @@ TEST_CASE("The named mistakes that apply at a point are found there", "[lighting
   behind["viewer"] = {0, -1, 0};
   const Marker behind_marker(parse(behind));
   CHECK(behind_marker.key().carried(*behind_marker.key().result(Technique::Lighting)).num() == Approx(0.2));
-  const Verdict& kept = verdict(mark(behind_marker, R"({"answers": {"lighting": 1.64}})"), "lighting.I_P");
+  const Report behind_report = mark(behind_marker, R"({"answers": {"lighting": 1.64}})");
+  const Verdict& kept = verdict(behind_report, "lighting.I_P");
   REQUIRE(kept.mistake);
   CHECK(*kept.mistake == Mistake::SpecularBehind);
 }
@@ -367,7 +370,8 @@ TEST_CASE("The polygon's mistakes change nothing at a single point, and are neve
   }
   // A wrong answer that no mistake explains is not put down to one.
   const Marker m(parse(point_problem()));
-  const Verdict& v = verdict(mark(m, R"({"answers": {"lighting": 5.0}})"), "lighting.I_P");
+  const Report r = mark(m, R"({"answers": {"lighting": 5.0}})");
+  const Verdict& v = verdict(r, "lighting.I_P");
   CHECK(v.status == Status::Incorrect);
   CHECK_FALSE(v.mistake);
 }
