@@ -10,12 +10,31 @@ endif()
 
 option(SHADESTEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SHADESTEP_FUZZ "Build the libFuzzer targets fuzz/fuzz_problem and fuzz/fuzz_answers (clang)" OFF)
+# One static executable: a process that maps no shared libraries and resolves no symbols at
+# start-up costs half the CPU (README, "Measured"). The sanitizers need the dynamic runtime.
+if(SHADESTEP_SANITIZE OR SHADESTEP_FUZZ)
+  set(static_default OFF)
+else()
+  set(static_default ON)
+endif()
+option(SHADESTEP_STATIC "Link the shadestep executable statically" ${static_default})
 
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(PNG REQUIRED)  # Debian: libpng-dev, for --pictures
+if(SHADESTEP_STATIC)
+  # Debian's libpng-dev and zlib1g-dev ship the static libraries beside the shared ones;
+  # libfmt-dev ships no static fmt, so fmt is compiled in from its headers.
+  set(saved_suffixes ${CMAKE_FIND_LIBRARY_SUFFIXES})
+  set(CMAKE_FIND_LIBRARY_SUFFIXES .a)
+  find_package(PNG REQUIRED)
+  set(CMAKE_FIND_LIBRARY_SUFFIXES ${saved_suffixes})
+  set(FMT_TARGET fmt::fmt-header-only)
+else()
+  find_package(PNG REQUIRED)  # Debian: libpng-dev, for --pictures
+  set(FMT_TARGET fmt::fmt)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHADESTEP_SANITIZE)
@@ -54,10 +73,13 @@ list(REMOVE_ITEM CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 add_library(shadestep_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
 target_include_directories(shadestep_core PUBLIC src ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(shadestep_core PUBLIC SHADESTEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(shadestep_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 PNG::PNG)
+target_link_libraries(shadestep_core PUBLIC ${FMT_TARGET} nlohmann_json::nlohmann_json CLI11::CLI11 PNG::PNG)
 
 add_executable(shadestep src/cli/main.cpp)
 target_link_libraries(shadestep PRIVATE shadestep_core)
+if(SHADESTEP_STATIC)
+  target_link_options(shadestep PRIVATE -static)
+endif()
 
 option(SHADESTEP_BENCH "Build the benchmarks in bench/ when Google Benchmark is found" ON)
 if(SHADESTEP_BENCH)
