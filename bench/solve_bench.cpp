@@ -2,6 +2,11 @@
 // as `shadestep solve` does after reading the file. Run on one core: taskset -c 0.
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
 #include "derive/solver.h"
 #include "problem/spec.h"
 #include "render/figure.h"
@@ -14,6 +19,29 @@ using namespace shadestep;
 namespace {
 
 const std::string kProblem = std::string(SHADESTEP_SOURCE_DIR) + "/problems/rogers-surface.json";
+
+// The floor under any solver that uses nlohmann/json: reading the file, and parsing its text
+// (already in memory) into a JSON value, with nothing solved or written.
+void read_file(benchmark::State& state) {
+  for (auto _ : state) {
+    std::ifstream in(kProblem, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    benchmark::DoNotOptimize(text.str().data());
+  }
+}
+
+void parse_json(benchmark::State& state) {
+  std::ifstream in(kProblem, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string json = text.str();
+  for (auto _ : state) {
+    nlohmann::json j = nlohmann::json::parse(json);
+    benchmark::DoNotOptimize(j);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * json.size()));
+}
 
 void read_and_solve(benchmark::State& state) {
   for (auto _ : state) {
@@ -49,6 +77,8 @@ void latex(benchmark::State& state) {
 
 }  // namespace
 
+BENCHMARK(read_file);
+BENCHMARK(parse_json);
 BENCHMARK(read_and_solve);
 BENCHMARK(markdown);
 BENCHMARK(json);

@@ -82,6 +82,25 @@ TEST_CASE("solve -o never overwrites the input", "[cli]") {
   CHECK(read(problem) == read(kRogers));
 }
 
+TEST_CASE("solve never overwrites an input by another path to it, nor in a batch", "[cli]") {
+  TempDir dir;
+  const std::string problem = dir.file("p.json"), linked = dir.file("linked.json");
+  fs::copy_file(kRogers, problem);
+  fs::create_hard_link(problem, linked);
+  CliResult r = run({"solve", problem, "-o", linked});
+  CHECK(r.status == 2);
+  CHECK(r.err == linked + ": refusing to write the output over the input file " + problem + "\n");
+  // --out-dir into the problems' own folder as JSON: p.json would go over itself; the
+  // other problem's output is new, and written.
+  const std::string other = dir.file("q.txt");
+  fs::copy_file(kRogers, other);
+  r = run({"solve", other, problem, "--out-dir", dir.path.string(), "--format", "json"});
+  CHECK(r.status == 2);
+  CHECK(r.err == problem + ": refusing to write the output over the input file " + problem + "\n");
+  CHECK(read(problem) == read(kRogers));
+  CHECK(fs::exists(dir.file("q.json")));
+}
+
 TEST_CASE("bad input leaves no output file behind, old or half-written", "[cli]") {
   TempDir dir;
   const std::string bad = dir.file("bad.json"), out = dir.file("out.md");

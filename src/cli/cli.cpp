@@ -106,7 +106,7 @@ Tables tables_of(const std::vector<Derivation>& derivations, Format f) {
   return t;
 }
 
-void emit(const std::string& content, const std::string& output, const std::vector<std::string>& inputs,
+void emit(const std::string& content, const std::string& output, const InputFiles& inputs,
           std::ostream& out, const Tables& tables = {}) {
   const bool to_stdout = output.empty() || output == "-";
   if (tables.derivations.empty()) {
@@ -193,7 +193,7 @@ std::vector<std::optional<DrawnPictures>> draw_all(const std::vector<std::string
 
 // Writes every picture; if one cannot be written, removes those written and rethrows.
 void write_pictures(const SolveArgs& a, const std::vector<std::optional<DrawnPictures>>& drawn,
-                    const std::vector<std::string>& inputs) {
+                    const InputFiles& inputs) {
   if (std::none_of(drawn.begin(), drawn.end(), [](const auto& d) { return d.has_value(); })) return;
   std::vector<std::string> written;
   try {
@@ -280,7 +280,7 @@ Problem load_and_solve(const std::string& file, const SolveOptions& options, std
 
 // -o FILE without figures, pictures or a template of one's own: each problem is read, solved, rendered and written
 // in turn into a temporary file, renamed to FILE at the end; a bad problem takes it away.
-void stream_solve(const SolveArgs& a, const SolveOptions& options, const std::vector<std::string>& inputs) {
+void stream_solve(const SolveArgs& a, const SolveOptions& options, const InputFiles& inputs) {
   write_file_streamed(a.output, [&](std::ostream& out) {
     // A problem's scan-line tables are written in place of their tokens as its text goes out.
     const Derivation* current = nullptr;
@@ -323,8 +323,9 @@ int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err
   if (!a.figures.empty()) create_folder(a.figures, "figures");
   const std::vector<std::string> outputs = paths_by_stem(a.files, a.out_dir, extension(a.format));
   const std::vector<std::string> svgs = a.figures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.figures, ".svg");
-  std::vector<std::string> inputs = a.files;
-  inputs.push_back(a.template_path);
+  std::vector<std::string> read = a.files;
+  read.push_back(a.template_path);
+  const InputFiles inputs(read);
   int status = kExitOk;
   // The pictures' stems are made unique over the whole batch, as the outputs' are.
   const std::vector<std::string> stems = a.pictures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.pictures, "");
@@ -383,8 +384,9 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
   options.weights = a.weights;
   options.max_pixels = a.max_pixels;
   if (!a.out_dir.empty()) return run_batch(a, options, err);
-  std::vector<std::string> inputs = a.files;
-  inputs.push_back(a.template_path);
+  std::vector<std::string> read = a.files;
+  read.push_back(a.template_path);
+  const InputFiles inputs(read);
   const bool to_file = !a.output.empty() && a.output != "-";
   if (to_file && !pdf && a.figures.empty() && a.pictures.empty() && a.template_path.empty() && a.format != Format::Moodle) {
     stream_solve(a, options, inputs);

@@ -4,12 +4,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <optional>
 #include <streambuf>
+#include <tuple>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -60,6 +63,23 @@ void add_max_output(CLI::App* subcommand, size_t& max_bytes) {
           "BYTES"));
 }
 
+InputFiles::InputFiles(const std::vector<std::string>& paths) {
+  for (const auto& path : paths) {
+    struct stat st;
+    if (path.empty() || path == "-" || ::stat(path.c_str(), &st) != 0) continue;
+    entries_.push_back({static_cast<unsigned long long>(st.st_dev), static_cast<unsigned long long>(st.st_ino), path});
+  }
+  std::sort(entries_.begin(), entries_.end(),
+            [](const Entry& a, const Entry& b) { return std::tie(a.device, a.inode) < std::tie(b.device, b.inode); });
+}
+
+const std::string* InputFiles::find(unsigned long long device, unsigned long long inode) const {
+  const auto at = std::lower_bound(entries_.begin(), entries_.end(), std::pair(device, inode), [](const Entry& e, const auto& key) {
+    return std::tie(e.device, e.inode) < std::tie(key.first, key.second);
+  });
+  return at != entries_.end() && at->device == device && at->inode == inode ? &at->path : nullptr;
+}
+
 void set_max_output_bytes(size_t max_bytes) { max_output = max_bytes; }
 size_t max_output_bytes() { return max_output; }
 
@@ -75,17 +95,13 @@ void check_output_size(const std::string& output, const std::string& content) { 
 namespace {
 
 // The refusals before anything is written: over an input, or onto a folder.
-void check_target(const std::string& path, const std::vector<std::string>& inputs) {
-  std::error_code ec;
-  // A file that is not there yet is none of the inputs: a batch into a fresh folder then
-  // costs one look per output, not one per output and input.
-  if (!fs::exists(path, ec)) return;
-  for (const auto& input : inputs) {
-    if (input != "-" && fs::equivalent(path, input, ec)) {
-      throw InputError(path, "", "refusing to write the output over the input file " + input);
-    }
+void check_target(const std::string& path, const InputFiles& inputs) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return;  // not there yet: none of the inputs
+  if (const std::string* input = inputs.find(st.st_dev, st.st_ino)) {
+    throw InputError(path, "", "refusing to write the output over the input file " + *input);
   }
-  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a folder; expected a file name for the output");
+  if (S_ISDIR(st.st_mode)) throw InputError(path, "", "is a folder; expected a file name for the output");
 }
 
 // A temporary file beside path (its name in temp), open for writing. A path that is not a
@@ -144,7 +160,7 @@ void close_and_rename(int fd, const std::string& path, const std::string& temp) 
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& content,
-                           const std::vector<std::string>& inputs) {
+                           const InputFiles& inputs) {
   check_output_size(path, content);
   check_target(path, inputs);
   std::string temp;
@@ -153,7 +169,7 @@ void write_file_atomically(const std::string& path, const std::string& content,
   close_and_rename(fd, path, temp);
 }
 
-StreamedFile::StreamedFile(const std::string& path, const std::vector<std::string>& inputs) : path_(path) {
+StreamedFile::StreamedFile(const std::string& path, const InputFiles& inputs) : path_(path) {
   check_target(path, inputs);
   fd_ = open_temporary(path, temp_);
   buffer_.reserve(1 << 20);
@@ -229,7 +245,7 @@ class StreamedFileBuf : public std::streambuf {
 }  // namespace
 
 void write_file_streamed(const std::string& path, const std::function<void(std::ostream&)>& produce,
-                         const std::vector<std::string>& inputs) {
+                         const InputFiles& inputs) {
   StreamedFile file(path, inputs);
   StreamedFileBuf buf(file);
   std::ostream out(&buf);

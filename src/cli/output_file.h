@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -13,6 +14,25 @@ class App;
 }
 
 namespace shadestep {
+
+// The files a run reads, known by identity (device and inode, so that another path to the
+// same file is caught too): no output may be written over one of them. Each is looked up
+// once, so a batch checks each of its outputs with one look, not one per input. Paths that
+// name no file ("", "-" for standard input, a file not there) are none of them.
+class InputFiles {
+ public:
+  InputFiles(const std::vector<std::string>& paths);  // NOLINT: a call site's short list
+  InputFiles(std::initializer_list<std::string> paths) : InputFiles(std::vector<std::string>(paths)) {}
+  // The input that is the file with this device and inode, or nullptr.
+  const std::string* find(unsigned long long device, unsigned long long inode) const;
+
+ private:
+  struct Entry {
+    unsigned long long device, inode;
+    std::string path;
+  };
+  std::vector<Entry> entries_;  // sorted by (device, inode)
+};
 
 // The most bytes any one output may have: kMaxOutputBytes (problem/limits.h) unless
 // --max-output says otherwise. run_cli sets it for each run.
@@ -31,7 +51,7 @@ void check_output_size(const std::string& output, size_t size);
 // reader never sees half a file and a failure leaves any old file as it was. Refuses to
 // write over any of `inputs`, or content over max_output_bytes(). Errors are InputErrors naming path.
 void write_file_atomically(const std::string& path, const std::string& content,
-                           const std::vector<std::string>& inputs);
+                           const InputFiles& inputs);
 
 // An output written piece by piece into a temporary file beside path, renamed to path by
 // commit(): until then (or if it is destroyed first, as when a bad problem is met in the
@@ -40,7 +60,7 @@ void write_file_atomically(const std::string& path, const std::string& content,
 // with the whole size. Errors are InputErrors naming path.
 class StreamedFile {
  public:
-  StreamedFile(const std::string& path, const std::vector<std::string>& inputs);
+  StreamedFile(const std::string& path, const InputFiles& inputs);
   ~StreamedFile();
   StreamedFile(const StreamedFile&) = delete;
   StreamedFile& operator=(const StreamedFile&) = delete;
@@ -64,6 +84,6 @@ void write_stdout(std::ostream& out, const std::function<void(std::ostream&)>& p
 
 // Writes to path, as StreamedFile does, what produce writes to the stream it is given.
 void write_file_streamed(const std::string& path, const std::function<void(std::ostream&)>& produce,
-                         const std::vector<std::string>& inputs);
+                         const InputFiles& inputs);
 
 }  // namespace shadestep
