@@ -12,6 +12,7 @@
 #include "test_support.h"
 
 namespace fs = std::filesystem;
+using shadestep::testing::read;
 
 namespace {
 
@@ -27,11 +28,6 @@ Run check(std::vector<std::string> args) {
   args.insert(args.begin(), "check");
   const int status = shadestep::run_cli(args, out, err);
   return {status, out.str(), err.str()};
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 }  // namespace

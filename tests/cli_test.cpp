@@ -13,11 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 const std::string kRogers = source_path("problems/rogers-surface.json");

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -68,6 +69,12 @@ inline std::string parse_error(const nlohmann::json& j) {
 
 inline std::string source_path(const std::string& relative) {
   return std::string(SHADESTEP_SOURCE_DIR) + "/" + relative;
+}
+
+// A file's bytes.
+inline std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 inline Problem load(const std::string& problem) { return load_problem(source_path("problems/" + problem)); }

@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 const std::string kTemplate = source_path("examples/vary/rogers-surface.json");
 
 // The one line of stderr and the status of `vary` over the template t (written as t.json).
