@@ -78,7 +78,11 @@ target_link_libraries(shadestep_core PUBLIC ${FMT_TARGET} nlohmann_json::nlohman
 add_executable(shadestep src/cli/main.cpp)
 target_link_libraries(shadestep PRIVATE shadestep_core)
 if(SHADESTEP_STATIC)
-  target_link_options(shadestep PRIVATE -static)
+  # -static-pie, not -static: a -static executable registers its unwind tables at start-up,
+  # and the first exception thrown (--help, any bad input) sorts all of them, 20 million
+  # instructions; a static PIE finds them through its header as a dynamic one does. Debian's
+  # g++ and clang compile position-independent code by default, as this needs.
+  target_link_options(shadestep PRIVATE -static-pie)
 endif()
 
 option(SHADESTEP_BENCH "Build the benchmarks in bench/ when Google Benchmark is found" ON)
