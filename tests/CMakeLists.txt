@@ -137,3 +137,9 @@ add_test(NAME fuzz.answers
 # Variants (issue 11): a template and a roster, each student's variant checked against the
 # reference, their sheets and keys, and a class's submissions marked into one gradebook.
 add_test(NAME vary.end-to-end COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/vary_check.py $<TARGET_FILE:shadestep>)
+
+# The executable is static (CMakeLists.txt, SHADESTEP_STATIC): it needs no shared library.
+if(SHADESTEP_STATIC)
+  add_test(NAME static-executable
+    COMMAND sh -c "readelf -d \"$1\" | grep NEEDED && exit 1; readelf -h \"$1\" | grep -q 'DYN'" sh $<TARGET_FILE:shadestep>)
+endif()
