@@ -27,7 +27,7 @@ QuantityId shade_phong(DerivationBuilder& b, const Problem& p, const Givens& g, 
   const ScanLine normals{
       Technique::Phong, Kind::Nhat, Kind::N, "N",
       [&](const EdgePoint& edge, const std::string&) {
-        return fmt::format("Phong shading interpolates normals, not intensities: the normal at {} from the unit "
+        return fmt::format("Phong shading interpolates normals, not intensities; the normal at {} comes from the unit "
                            "normals at {} and {}{}.", edge.name, edge.from, edge.to, found_for(at_point, edge.from, edge.to));
       },
       [&](const std::string&) {
