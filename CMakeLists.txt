@@ -13,7 +13,6 @@ option(SHADESTEP_FUZZ "Build the libFuzzer targets fuzz/fuzz_problem and fuzz/fu
 
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)  # Debian: libpng-dev, for --pictures
 
@@ -52,7 +51,7 @@ add_custom_command(
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 add_library(shadestep_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
-target_include_directories(shadestep_core PUBLIC src ${MUSTACHE_INCLUDE_DIR})
+target_include_directories(shadestep_core PUBLIC src)
 target_compile_definitions(shadestep_core PUBLIC SHADESTEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shadestep_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 PNG::PNG)
 

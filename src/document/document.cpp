@@ -12,31 +12,14 @@
 
 namespace shadestep {
 
-using Type = TemplateData::type;
-
-TemplateData& put(TemplateData& obj, const std::string& key, TemplateData&& value) {
-  // kainjow's data copies what it is given; an empty placeholder is cheap to copy, and the
-  // value is then moved into its place (the map owns it, so casting the const away is safe).
-  obj.set(key, TemplateData{false});
-  TemplateData& slot = const_cast<TemplateData&>(*obj.get(key));
-  slot = std::move(value);
-  return slot;
-}
-
-TemplateData& append(TemplateData& list, TemplateData&& value) {
-  auto& items = const_cast<kainjow::mustache::list&>(list.list_value());
-  items.push_back(std::move(value));
-  return items.back();
-}
-
 namespace {
 
-TemplateData text(std::string s) { return TemplateData{s}; }
+TemplateData text(std::string s) { return TemplateData{std::move(s)}; }
 
 TemplateData step_data(const Derivation& d, const Step& s, int number, const TextFormat& f) {
   auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
-  TemplateData step{Type::object};
-  TemplateData& remarks = put(step, "remarks", TemplateData{Type::list});
+  TemplateData step = TemplateData::object();
+  TemplateData& remarks = put(step, "remarks", TemplateData::list());
   for (const auto& r : s.remarks) append(remarks, text(rich(r)));
   // The incremental table goes after the last of its first steps (render/scan_table.h writes it).
   if (const ScanPlan* plan = d.scan_plan(); plan && f.scan_tables) {
@@ -65,16 +48,16 @@ std::string several_points_result(const Derivation& d, Technique t) {
 }
 
 TemplateData point_results(const Problem& p, const Derivation& d, const TextFormat& f) {
-  TemplateData table{Type::object};
-  TemplateData& techniques = put(table, "techniques", TemplateData{Type::list});
+  TemplateData table = TemplateData::object();
+  TemplateData& techniques = put(table, "techniques", TemplateData::list());
   for (Technique t : p.techniques) append(techniques, text(f.text(technique_heading(t))));
   std::map<std::string, std::vector<std::string>> values;  // by point
   for (const auto& [t, q] : d.results()) values[d.quantity(q).id.at].push_back(d.display(d.quantity(q).value));
-  TemplateData& rows = put(table, "rows", TemplateData{Type::list});
+  TemplateData& rows = put(table, "rows", TemplateData::list());
   for (const auto& s : p.points) {
-    TemplateData& row = append(rows, TemplateData{Type::object});
+    TemplateData& row = append(rows, TemplateData::object());
     put(row, "point", text(f.text(s.name)));
-    TemplateData& shown = put(row, "values", TemplateData{Type::list});
+    TemplateData& shown = put(row, "values", TemplateData::list());
     for (const auto& v : values[s.name]) append(shown, text(v));
   }
   return table;
@@ -90,34 +73,35 @@ std::string figure_note(const Problem& p) {
 
 TemplateData document_data(const Problem& p, const Derivation& d, const TextFormat& f) {
   auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
-  TemplateData doc{Type::object};
+  TemplateData doc = TemplateData::object();
   put(doc, "title", text(f.text(p.title)));
   put(doc, "statement", text(p.statement ? f.text(*p.statement) : rich(compose_statement(p))));
   put(doc, "statement_composed", TemplateData{!p.statement.has_value()});
-  TemplateData& given = put(doc, "given", TemplateData{Type::list});
+  TemplateData& given = put(doc, "given", TemplateData::list());
   for (const auto& item : describe_given(p)) append(given, text(rich(item)));
   put(doc, "precision", text(f.text(describe_precision(p))));
 
-  TemplateData& given_steps = put(doc, "given_steps", TemplateData{Type::list});
+  TemplateData& given_steps = put(doc, "given_steps", TemplateData::list());
   int number = 0;
   for (const auto& s : d.steps()) {
     if (before_techniques(d.quantity(s).id.technique)) append(given_steps, step_data(d, s, ++number, f));
   }
 
   const std::string I_P = named_symbol("I", p.point.name);
-  TemplateData& sections = put(doc, "sections", TemplateData{Type::list});
-  TemplateData& results = put(doc, "results", TemplateData{Type::list});
-  const_cast<kainjow::mustache::list&>(sections.list_value()).reserve(p.techniques.size());
+  // Both lists are filled together, then stored (a put into doc may move what it holds).
+  TemplateData sections = TemplateData::list(), results = TemplateData::list();
+  sections.list_value().reserve(p.techniques.size());
+  results.list_value().reserve(p.techniques.size());
   for (Technique t : p.techniques) {
     const std::string name = technique_name(t);
     const bool point = t == Technique::Lighting;  // a single point: no technique of shading
     const std::string heading = point ? lighting_heading(p) : technique_heading(t);
-    TemplateData& section = append(sections, TemplateData{Type::object});
+    TemplateData& section = append(sections, TemplateData::object());
     put(section, "technique", text(name));
     put(section, "heading", text(f.text(heading)));
     put(section, "intro", text(f.text(point ? lighting_intro(p) : technique_intro(t))));
     if (!point) put(section, "drawback", text(f.text(technique_drawback(t))));  // a template skips it when absent
-    TemplateData& steps = put(section, "steps", TemplateData{Type::list});
+    TemplateData& steps = put(section, "steps", TemplateData::list());
     number = 0;
     for (const auto& s : d.steps()) {
       if (d.quantity(s).id.technique == t) append(steps, step_data(d, s, ++number, f));
@@ -126,10 +110,12 @@ TemplateData document_data(const Problem& p, const Derivation& d, const TextForm
     const std::string value = d.display(d.quantity(*d.result(t)).value);
     put(section, "result", text(rich(d.several_points() ? several_points_result(d, t)
                                                         : "By " + technique_phrase(t) + ", " + math(I_P + " = " + value) + ".")));
-    TemplateData& result = append(results, TemplateData{Type::object});
+    TemplateData& result = append(results, TemplateData::object());
     put(result, "technique", text(f.text(heading)));
     put(result, "value", text(value));
   }
+  put(doc, "sections", std::move(sections));
+  put(doc, "results", std::move(results));
   put(doc, "result_symbol", text(f.inline_math(I_P)));
   if (d.several_points()) put(doc, "point_results", point_results(p, d, f));
   return doc;
@@ -142,7 +128,7 @@ TemplateData document_frame_data(const DocumentOptions& o, size_t count, const s
   if (o.title) title = *o.title;
   else if (!set && count == 1) title = first_title;
   else title = o.part == Part::Statement ? "Problems" : o.part == Part::Solution ? "Solutions" : "Problems and solutions";
-  TemplateData doc{Type::object};
+  TemplateData doc = TemplateData::object();
   put(doc, "title", text(f.text(title)));
   put(doc, "set", TemplateData{set});
   put(doc, "statement_part", TemplateData{o.part != Part::Solution});

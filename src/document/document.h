@@ -7,9 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <kainjow/mustache.hpp>
-
 #include "derive/derivation.h"
+#include "document/template_data.h"
 #include "problem/spec.h"
 
 namespace shadestep {
@@ -42,14 +41,8 @@ struct DocumentProblem {
   std::string pictures = {};  // the pictures of the shading (--pictures), with the solution; "" for none
 };
 
-// The data a Mustache template is filled from: objects, lists, strings and booleans. It is
-// built directly (no JSON in between), with moves (put and append below).
-using TemplateData = kainjow::mustache::data;
-
-// value stored under key in the object obj, moved in; returns the stored value.
-TemplateData& put(TemplateData& obj, const std::string& key, TemplateData&& value);
-// value appended to the list `list`, moved in; returns the stored value.
-TemplateData& append(TemplateData& list, TemplateData&& value);
+// The data a Mustache template is filled from (document/template_data.h) is built directly
+// (no JSON in between), with moves (put and append).
 
 // The template data of one solved problem:
 //   title, statement (the spec's, else composed from the data), statement_composed,

@@ -1,6 +1,8 @@
 #include "render/document_writer.h"
 
+#include <algorithm>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "render/render_latex.h"
@@ -10,7 +12,6 @@ namespace shadestep {
 
 namespace {
 
-using Type = TemplateData::type;
 using Parts = std::vector<std::shared_ptr<const Template>>;
 
 // How a format lays its problems out.
@@ -57,8 +58,8 @@ class TemplateWriter : public DocumentWriter {
     frame_ = document_frame_data(options_, count_, first ? first->problem->title : "", layout_.format);
     if (layout_.frame_keys) layout_.frame_keys(frame_);
     if (layout_.whole) {
-      problems_ = &put(frame_, "problems", TemplateData{Type::list});
-      const_cast<kainjow::mustache::list&>(problems_->list_value()).reserve(count_);
+      problems_ = &put(frame_, "problems", TemplateData::list());  // the last key put into frame_
+      problems_->list_value().reserve(count_);
       return;
     }
     // One problem's keys are at the top too: its entry is made here for the head as well.
@@ -85,27 +86,22 @@ class TemplateWriter : public DocumentWriter {
 
 // Markdown's sections that come out empty leave runs of blank lines behind: one blank line
 // is enough, and the document ends with one newline. Newlines are held back until the next
-// other character shows how many of them to keep.
+// other character shows how many of them to keep. What it is given goes on in one piece.
 Sink tidy_blank_lines(Sink sink, std::shared_ptr<size_t> pending) {
-  return [sink = std::move(sink), pending = std::move(pending)](std::string_view s) {
-    auto flush = [&] {
-      if (*pending) sink(std::string_view("\n\n", std::min<size_t>(*pending, 2)));
+  return [sink = std::move(sink), pending = std::move(pending), out = std::string()](std::string_view s) mutable {
+    out.clear();
+    auto add = [&](std::string_view text) {
+      if (*pending) out.append("\n\n", std::min<size_t>(*pending, 2));
       *pending = 0;
+      out += text;
     };
     size_t start = 0;
-    for (size_t i = 0; i < s.size(); ++i) {
-      if (s[i] != '\n') continue;
-      if (i > start) {
-        flush();
-        sink(s.substr(start, i - start));
-      }
+    for (size_t i; (i = s.find('\n', start)) != std::string_view::npos; start = i + 1) {
+      if (i > start) add(s.substr(start, i - start));
       ++*pending;
-      start = i + 1;
     }
-    if (start < s.size()) {
-      flush();
-      sink(s.substr(start));
-    }
+    if (start < s.size()) add(s.substr(start));
+    if (!out.empty()) sink(out);
   };
 }
 
@@ -190,7 +186,7 @@ std::unique_ptr<DocumentWriter> latex_writer(const DocumentOptions& o, size_t co
       std::string text;
       render(*body, data, [&text](std::string_view s) { text += s; });
       TemplateData with_body = data;
-      put(with_body, "body", TemplateData{text});
+      put(with_body, "body", TemplateData{std::move(text)});
       render(*outer, with_body, sink);
     };
   } else {

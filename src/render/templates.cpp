@@ -1,7 +1,5 @@
 #include "render/templates.h"
 
-#include <kainjow/mustache.hpp>
-
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -63,30 +61,290 @@ std::shared_ptr<const Template> cached(const std::string& key, const std::functi
   return slot;
 }
 
-// kainjow writes to anything with <<.
-struct SinkStream {
-  const Sink& sink;
-  SinkStream& operator<<(const std::string& s) {
-    sink(s);
-    return *this;
+// Mustache's white space, as std::isspace sees it in the C locale.
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+bool blank(std::string_view s) { return s.find_first_not_of(" \t") == std::string_view::npos; }
+
+// {{=<< >>=}}'s trimmed contents into the new delimiters, as kainjow reads them; false when
+// they are not valid.
+bool set_delimiters(std::string_view contents, std::string_view& open, std::string_view& close) {
+  if (contents.size() < 5 || contents.back() != '=') return false;
+  const std::string_view pair = trim(contents.substr(1, contents.size() - 2));
+  const size_t space = pair.find(' ');
+  if (space == std::string_view::npos) return false;
+  const std::string_view begin = pair.substr(0, space), end = pair.substr(pair.find_first_not_of(' ', space + 1));
+  for (std::string_view d : {begin, end}) {
+    for (char c : d) {
+      if (c == '=' || is_space(c)) return false;
+    }
   }
-};
+  open = begin;
+  close = end;
+  return true;
+}
 
 }  // namespace
 
 struct Template::Impl {
-  mutable kainjow::mustache::mustache tmpl;
+  enum class Kind : unsigned char { Text, Newline, Variable, Escaped, Section, Inverted, End };
+  struct Op {
+    Kind kind;
+    bool blank = false;     // Text: spaces and tabs only
+    bool dot = false;       // the name is "."
+    uint32_t jump = 0;      // Section, Inverted: the index of its End; End: of its Section or Inverted
+    std::string_view text;  // Text, Newline: the text; otherwise the name
+    uint32_t path = 0, path_size = 0;  // a dotted name: its parts, paths[path…path + path_size)
+  };
+
+  std::string source;  // the ops' views point into it
+  Escape escape;
+  std::vector<Op> ops;
+  std::vector<std::string_view> paths;
+
+  // Compiles source into ops; returns kainjow's error message, or "" when it compiles.
+  std::string compile();
+  const TemplateData* lookup(const Op& op, const std::vector<const TemplateData*>& stack) const;
+  void render(std::vector<const TemplateData*>& stack, const Sink& sink) const;
 };
 
-Template::Template(const std::string& text, std::string file) : file_(std::move(file)) {
+std::string Template::Impl::compile() {
+  const std::string_view src = source;
+  const size_t n = src.size();
+  std::string_view open = "{{", close = "}}";
+  bool brace = true;  // the delimiters are {{ }}, so {{{x}}} is a tag
+  struct Open {
+    uint32_t op;
+    size_t position;
+  };
+  std::vector<Open> sections;
+  // kainjow names the first (by position) section that is not closed, or closed under another name.
+  size_t unclosed = std::string::npos;
+  std::string_view unclosed_name;
+  auto not_closed = [&](const Open& o) {
+    if (o.position < unclosed) {
+      unclosed = o.position;
+      unclosed_name = ops[o.op].text;
+    }
+  };
+
+  size_t text = std::string::npos;  // where the text not yet added starts
+  auto add_text = [&](size_t end) {
+    if (text == std::string::npos) return;
+    const std::string_view t = src.substr(text, end - text);
+    ops.push_back({Kind::Text, blank(t), false, 0, t});
+    text = std::string::npos;
+  };
+  auto add_name = [&](Kind kind, std::string_view name) {
+    Op op{kind, false, name == ".", 0, name};
+    if (!op.dot && name.find('.') != std::string_view::npos) {
+      // Split as kainjow does (std::getline): a '.' at the end adds no empty part.
+      op.path = static_cast<uint32_t>(paths.size());
+      for (size_t a = 0; a < name.size();) {
+        const size_t b = std::min(name.find('.', a), name.size());
+        paths.push_back(name.substr(a, b - a));
+        a = b + 1;
+      }
+      op.path_size = static_cast<uint32_t>(paths.size() - op.path);
+    }
+    ops.push_back(op);
+  };
+
+  for (size_t pos = 0; pos < n;) {
+    if (src.compare(pos, open.size(), open) != 0) {
+      if (src[pos] == '\n' || src[pos] == '\r') {
+        add_text(pos);
+        const size_t size = src.compare(pos, 2, "\r\n") == 0 ? 2 : 1;
+        ops.push_back({Kind::Newline, false, false, 0, src.substr(pos, size)});
+        pos += size;
+      } else {
+        if (text == std::string::npos) text = pos;
+        ++pos;
+      }
+      continue;
+    }
+    add_text(pos);
+    const size_t start = pos;
+    size_t contents = start + open.size();
+    const bool triple = brace && start != n - 2 && src[contents] == '{';
+    const std::string_view end_delimiter = triple ? std::string_view("}}}") : close;
+    if (triple) ++contents;
+    const size_t end = src.find(end_delimiter, contents);
+    if (end == std::string::npos) return "Unclosed tag at " + std::to_string(start);
+    pos = end + end_delimiter.size();
+    const std::string_view tag = trim(src.substr(contents, end - contents));
+    if (!tag.empty() && tag[0] == '=') {
+      if (!set_delimiters(tag, open, close)) return "Invalid set delimiter tag at " + std::to_string(start);
+      brace = open == "{{" && close == "}}";
+      continue;
+    }
+    if (triple || tag.empty()) {
+      add_name(triple ? Kind::Variable : Kind::Escaped, tag);
+      continue;
+    }
+    const std::string_view name = trim(tag.substr(1));
+    switch (tag[0]) {
+      case '!':
+        break;
+      case '&':
+        add_name(Kind::Variable, name);
+        break;
+      case '#':
+      case '^':
+        sections.push_back({static_cast<uint32_t>(ops.size()), start});
+        add_name(tag[0] == '#' ? Kind::Section : Kind::Inverted, name);
+        break;
+      case '/': {
+        if (sections.empty()) return "Unopened section \"" + std::string(name) + "\" at " + std::to_string(start);
+        const Open o = sections.back();
+        sections.pop_back();
+        if (ops[o.op].text != name) not_closed(o);
+        ops[o.op].jump = static_cast<uint32_t>(ops.size());
+        ops.push_back({Kind::End, false, false, o.op, name});
+        break;
+      }
+      case '>':  // first_partial() finds them first, unless white space such as a newline leads the name
+        return "partials such as " + std::string(src.substr(start, pos - start)) + " are not supported";
+      default:
+        add_name(Kind::Escaped, tag);
+    }
+  }
+  add_text(n);
+  for (const Open& o : sections) not_closed(o);
+  if (unclosed != std::string::npos) {
+    return "Unclosed section \"" + std::string(unclosed_name) + "\" at " + std::to_string(unclosed);
+  }
+  return "";
+}
+
+// The value op names, looked up as kainjow does: from the top of the stack down, a dotted
+// name whole at each level.
+const TemplateData* Template::Impl::lookup(const Op& op, const std::vector<const TemplateData*>& stack) const {
+  if (stack.empty()) return nullptr;
+  if (op.dot) return stack.back();
+  for (auto layer = stack.rbegin(); layer != stack.rend(); ++layer) {
+    if (op.path_size == 0) {
+      if (const TemplateData* v = (*layer)->get(op.text)) return v;
+      continue;
+    }
+    const TemplateData* v = *layer;
+    for (uint32_t k = 0; k < op.path_size && v; ++k) v = v->get(paths[op.path + k]);
+    if (v) return v;
+  }
+  return nullptr;
+}
+
+void Template::Impl::render(std::vector<const TemplateData*>& stack, const Sink& sink) const {
+  // The output is kept until it is large, and cut back at the end of a line that holds a
+  // rendered section tag and nothing but spaces and tabs.
+  std::string out;
+  out.reserve(16384);
+  size_t line = 0;                             // where the current line starts in out
+  bool line_text = false, line_tag = false;  // it holds other characters; a section tag
+  auto end_line = [&](std::string_view newline) {
+    if (line_tag && !line_text) {
+      out.resize(line);
+    } else {
+      out += newline;
+    }
+    line_text = line_tag = false;
+    if (out.size() >= 65536) {
+      sink(out);
+      out.clear();
+    }
+    line = out.size();
+  };
+  auto write = [&](const std::string& s, bool escaped) {
+    if (!line_text) line_text = !blank(s);
+    if (!escaped) {
+      out += s;
+      return;
+    }
+    for (char c : s) {
+      switch (c) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        case '\'': out += "&apos;"; break;
+        default: out += c;
+      }
+    }
+  };
+  auto shown = [](const TemplateData* v) { return v && !v->is_false() && !(v->is_list() && v->list_value().empty()); };
+
+  struct Frame {
+    uint32_t begin;                   // the Section or Inverted op
+    const TemplateData::List* items;  // a list being walked, or nullptr
+    size_t item;
+    bool pushed;  // a value is on the stack for it
+  };
+  std::vector<Frame> frames;
+  for (uint32_t pc = 0; pc < ops.size();) {
+    const Op& op = ops[pc];
+    switch (op.kind) {
+      case Kind::Text:
+        out += op.text;
+        line_text = line_text || !op.blank;
+        break;
+      case Kind::Newline:
+        end_line(op.text);
+        break;
+      case Kind::Variable:
+      case Kind::Escaped:
+        if (const TemplateData* v = lookup(op, stack); v && v->is_string()) {
+          write(v->string_value(), op.kind == Kind::Escaped && escape == Escape::Html);
+        }
+        break;
+      case Kind::Section:
+      case Kind::Inverted: {
+        const TemplateData* v = lookup(op, stack);
+        if (shown(v) != (op.kind == Kind::Section)) {
+          pc = op.jump + 1;  // past its end
+          continue;
+        }
+        line_tag = true;
+        if (op.kind == Kind::Section && v->is_list()) {
+          frames.push_back({pc, &v->list_value(), 0, true});
+          stack.push_back(&v->list_value()[0]);
+        } else {
+          // A shown value, or the false, empty list or missing value of an inverted section.
+          frames.push_back({pc, nullptr, 0, v != nullptr});
+          if (v) stack.push_back(v);
+        }
+        break;
+      }
+      case Kind::End: {
+        Frame& f = frames.back();
+        line_tag = true;
+        if (f.pushed) stack.pop_back();
+        if (f.items && ++f.item < f.items->size()) {
+          stack.push_back(&(*f.items)[f.item]);
+          pc = f.begin + 1;
+          continue;
+        }
+        frames.pop_back();
+        break;
+      }
+    }
+    ++pc;
+  }
+  if (line_tag && !line_text) out.resize(line);
+  if (!out.empty()) sink(out);
+}
+
+Template::Template(const std::string& text, std::string file, Escape escape)
+    : impl_(std::make_unique<Impl>(Impl{text, escape, {}, {}})), file_(std::move(file)) {
   if (const std::string partial = first_partial(text); !partial.empty()) {
     throw InputError(file_, "", "invalid template: partials such as " + partial + " are not supported");
   }
-  impl_ = std::make_unique<Impl>(Impl{kainjow::mustache::mustache{text}});
-  if (!impl_->tmpl.is_valid()) throw InputError(file_, "", "invalid template: " + impl_->tmpl.error_message());
-  // Every value is already escaped for its format (LaTeX, Markdown); Mustache's own HTML
-  // escaping would turn Rogers' into Rogers&apos; and break LaTeX, so {{x}} = {{{x}}}.
-  impl_->tmpl.set_custom_escape([](const std::string& s) { return s; });
+  if (const std::string error = impl_->compile(); !error.empty()) throw InputError(file_, "", "invalid template: " + error);
 }
 
 Template::~Template() = default;
@@ -127,11 +385,9 @@ std::vector<std::shared_ptr<const Template>> Template::parts(const std::string& 
 }
 
 void Template::render(std::initializer_list<const TemplateData*> layers, const Sink& sink) const {
-  kainjow::mustache::context<std::string> ctx;
-  for (const TemplateData* layer : layers) ctx.push(layer);
-  SinkStream stream{sink};
-  impl_->tmpl.render(ctx, stream);
-  if (!impl_->tmpl.is_valid()) throw InputError(file_, "", "invalid template: " + impl_->tmpl.error_message());
+  std::vector<const TemplateData*> stack(layers);
+  stack.reserve(16);
+  impl_->render(stack, sink);
 }
 
 std::string Template::render(std::initializer_list<const TemplateData*> layers) const {

@@ -19,7 +19,11 @@ using Sink = std::function<void(std::string_view)>;
 // The compiled-in template at its path below templates/ ("templates/markdown/solution.md.mustache").
 std::optional<std::string_view> embedded_template(std::string_view name);
 
-// A parsed template.
+// A template compiled once into a flat list of operations, rendered by walking the list. It
+// renders the same bytes as kainjow's Mustache (the tests compare the two): {{x}}, {{{x}}} and
+// {{&x}}, sections over lists, objects, true and strings, inverted sections, {{.}}, dotted
+// names, comments, set-delimiter tags, and kainjow's standalone lines (a line that holds a
+// rendered section tag and otherwise only spaces or tabs is left out). Partials are refused.
 class Template {
  public:
   // The compiled-in template `name` (parsed once, then kept), or the file `override_path`
@@ -31,7 +35,11 @@ class Template {
   static std::vector<std::shared_ptr<const Template>> parts(const std::string& name,
                                                             const std::vector<std::string>& markers);
 
-  explicit Template(const std::string& text, std::string file);
+  // How {{x}} escapes its value: as it is (shadestep's values are already escaped for their
+  // format, so {{x}} = {{{x}}}), or for HTML as kainjow does (& < > " ').
+  enum class Escape { None, Html };
+
+  explicit Template(const std::string& text, std::string file, Escape escape = Escape::None);
   ~Template();
 
   // Renders with Mustache's context stack `layers`, the first at the bottom: a name is looked

@@ -1,0 +1,99 @@
+// The data a Mustache template (render/templates.h) is filled from: objects, lists, strings
+// and booleans, built directly with moves. An object is a short vector of (key, value) whose
+// keys are string literals, kept as views: a lookup compares a few short names, and nothing is
+// hashed, copied or allocated for a key.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace shadestep {
+
+class TemplateData {
+ public:
+  struct Entry;
+  using List = std::vector<TemplateData>;
+  using Object = std::vector<Entry>;
+
+  // An object's key: a string literal, which outlives the data that keeps a view of it.
+  class Key {
+   public:
+    template <size_t N>
+    constexpr Key(const char (&literal)[N]) : name_(literal, N - 1) {}  // NOLINT: implicit on purpose
+    constexpr std::string_view name() const { return name_; }
+
+   private:
+    std::string_view name_;
+  };
+
+  TemplateData() = default;  // an empty object
+  TemplateData(std::string s) : type_(Type::String), string_(std::move(s)) {}
+  TemplateData(const char* s) : type_(Type::String), string_(s) {}
+  explicit TemplateData(bool b) : type_(b ? Type::True : Type::False) {}
+  static TemplateData object() { return TemplateData(); }
+  static TemplateData list() {
+    TemplateData d;
+    d.type_ = Type::List;
+    return d;
+  }
+
+  bool is_bool() const { return type_ == Type::True || type_ == Type::False; }
+  bool is_false() const { return type_ == Type::False; }
+  bool is_string() const { return type_ == Type::String; }
+  bool is_list() const { return type_ == Type::List; }
+  bool is_object() const { return type_ == Type::Object; }
+
+  // The value of each kind (empty for a value of another kind).
+  const std::string& string_value() const { return string_; }
+  const List& list_value() const { return items_; }
+  List& list_value() { return items_; }
+  const Object& object_value() const { return entries_; }
+  Object& object_value() { return entries_; }
+
+  // The value under key in this object; nullptr when there is none or this is no object.
+  const TemplateData* get(std::string_view key) const;
+
+ private:
+  enum class Type : unsigned char { Object, List, String, True, False };
+  Type type_ = Type::Object;
+  std::string string_;
+  List items_;
+  Object entries_;
+};
+
+struct TemplateData::Entry {
+  std::string_view key;
+  TemplateData value;
+};
+
+// value stored under key in the object obj (replacing what was there), moved in; returns the
+// stored value, which the next put into obj may move.
+TemplateData& put(TemplateData& obj, TemplateData::Key key, TemplateData&& value);
+// value appended to the list `list`, moved in; returns the stored value, which the next
+// append to list may move.
+TemplateData& append(TemplateData& list, TemplateData&& value);
+
+inline TemplateData& put(TemplateData& obj, TemplateData::Key key, TemplateData&& value) {
+  TemplateData::Object& entries = obj.object_value();
+  if (entries.empty()) entries.reserve(8);  // most objects have fewer keys: one allocation
+  for (TemplateData::Entry& e : entries) {
+    if (e.key == key.name()) return e.value = std::move(value);
+  }
+  return entries.emplace_back(TemplateData::Entry{key.name(), std::move(value)}).value;
+}
+
+inline TemplateData& append(TemplateData& list, TemplateData&& value) {
+  return list.list_value().emplace_back(std::move(value));
+}
+
+inline const TemplateData* TemplateData::get(std::string_view key) const {
+  for (const Entry& e : entries_) {
+    if (e.key == key) return &e.value;
+  }
+  return nullptr;
+}
+
+}  // namespace shadestep
