@@ -9,6 +9,9 @@ add_executable(shadestep_tests main_test.cpp ${TEST_SOURCES})
 list(REMOVE_DUPLICATES TEST_SOURCES)
 target_link_libraries(shadestep_tests PRIVATE shadestep_core Catch2::Catch2)
 target_include_directories(shadestep_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # output_checks.h
+# kainjow's Mustache, the engine render/templates.h replaced, is the oracle of templates_test.cpp.
+find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+target_include_directories(shadestep_tests PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(shadestep_tests PRIVATE
   SHADESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADESTEP_BINARY="$<TARGET_FILE:shadestep>")
 add_dependencies(shadestep_tests shadestep)
