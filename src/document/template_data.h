@@ -29,16 +29,13 @@ class TemplateData {
     std::string_view name_;
   };
 
-  TemplateData() = default;  // an empty object
-  TemplateData(std::string s) : type_(Type::String), string_(std::move(s)) {}
-  TemplateData(const char* s) : type_(Type::String), string_(s) {}
-  explicit TemplateData(bool b) : type_(b ? Type::True : Type::False) {}
-  static TemplateData object() { return TemplateData(); }
-  static TemplateData list() {
-    TemplateData d;
-    d.type_ = Type::List;
-    return d;
-  }
+  // Defined below Entry, which they need complete.
+  TemplateData();  // an empty object
+  TemplateData(std::string s);
+  TemplateData(const char* s);
+  explicit TemplateData(bool b);
+  static TemplateData object();
+  static TemplateData list();
 
   bool is_bool() const { return type_ == Type::True || type_ == Type::False; }
   bool is_false() const { return type_ == Type::False; }
@@ -68,6 +65,17 @@ struct TemplateData::Entry {
   std::string_view key;
   TemplateData value;
 };
+
+inline TemplateData::TemplateData() = default;
+inline TemplateData::TemplateData(std::string s) : type_(Type::String), string_(std::move(s)) {}
+inline TemplateData::TemplateData(const char* s) : type_(Type::String), string_(s) {}
+inline TemplateData::TemplateData(bool b) : type_(b ? Type::True : Type::False) {}
+inline TemplateData TemplateData::object() { return TemplateData(); }
+inline TemplateData TemplateData::list() {
+  TemplateData d;
+  d.type_ = Type::List;
+  return d;
+}
 
 // value stored under key in the object obj (replacing what was there), moved in; returns the
 // stored value, which the next put into obj may move.
