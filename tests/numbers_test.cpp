@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -99,4 +100,96 @@ TEST_CASE("format_given never uses exponent notation", "[numbers]") {
   CHECK(format_given(-1.5e-7) == "-0.00000015");
   CHECK(format_given(1e9) == "1000000000");
   CHECK(format_given(0.0001) == "0.0001");
+}
+
+namespace {
+
+// format_fixed as the header describes it, the long way: the 15 significant digits printf
+// gives, rounded half up at the place kept, the point placed by hand.
+std::string fixed_by_printf(double x, int decimals) {
+  if (!std::isfinite(x)) return x != x ? "nan" : (x > 0 ? "\\infty" : "-\\infty");
+  const std::string sci = fmt::format("{:.14e}", std::fabs(x));  // d.dddddddddddddde±XX
+  const std::string digits = sci.substr(0, 1) + sci.substr(2, 14);
+  const int exponent = std::atoi(sci.c_str() + 17);
+  const int keep = exponent + 1 + decimals;
+  std::string kept;
+  if (keep <= 0) {
+    kept = (keep == 0 && digits[0] >= '5') ? "1" : "0";
+  } else {
+    kept = digits.substr(0, std::min<size_t>(static_cast<size_t>(keep), digits.size()));
+    kept.resize(static_cast<size_t>(keep), '0');
+    if (keep < 15 && digits[static_cast<size_t>(keep)] >= '5') {
+      int i = keep - 1;
+      while (i >= 0 && kept[static_cast<size_t>(i)] == '9') kept[static_cast<size_t>(i--)] = '0';
+      if (i >= 0) ++kept[static_cast<size_t>(i)];
+      else kept.insert(kept.begin(), '1');
+    }
+  }
+  while (static_cast<int>(kept.size()) <= decimals) kept.insert(kept.begin(), '0');
+  std::string out = kept.substr(0, kept.size() - static_cast<size_t>(decimals));
+  if (decimals > 0) out += "." + kept.substr(kept.size() - static_cast<size_t>(decimals));
+  const bool zero = out.find_first_not_of("0.") == std::string::npos;
+  return (x < 0 && !zero) ? "-" + out : out;
+}
+
+// format_given the long way: fmt's shortest decimal, its point moved by hand.
+std::string given_by_fmt(double x) {
+  if (x == 0) return "0";
+  const std::string shortest = fmt::format("{}", x);
+  const size_t e = shortest.find('e');
+  if (e == std::string::npos) return shortest;
+  const bool negative = shortest[0] == '-';
+  std::string digits = shortest.substr(negative ? 1 : 0, e - (negative ? 1 : 0));
+  const size_t point = digits.find('.');
+  int integer_digits = static_cast<int>(point == std::string::npos ? digits.size() : point) + std::atoi(shortest.c_str() + e + 1);
+  if (point != std::string::npos) digits.erase(point, 1);
+  std::string out;
+  if (integer_digits <= 0) out = "0." + std::string(static_cast<size_t>(-integer_digits), '0') + digits;
+  else if (integer_digits >= static_cast<int>(digits.size())) out = digits + std::string(static_cast<size_t>(integer_digits) - digits.size(), '0');
+  else out = digits.substr(0, static_cast<size_t>(integer_digits)) + "." + digits.substr(static_cast<size_t>(integer_digits));
+  return negative ? "-" + out : out;
+}
+
+}  // namespace
+
+TEST_CASE("format_fixed and format_given print what printf's digits give, for any double and places", "[numbers]") {
+  std::mt19937_64 random(34);
+  std::vector<double> xs{0.0, -0.0, 0.5, 4.525, 9.995, 99999999999999.95, 1e14, 1e15, 1e16, 1e22, 1e300, 5e-324,
+                         1000000000000005.0, 12345678901234.25, 2.0, -7.0, 123456789012345.0, 1e15 - 1, 0.1, 1.0 / 3};
+  std::uniform_real_distribution<double> mantissa(1, 10);
+  std::uniform_int_distribution<int> exponent(-20, 20), digit(0, 9);
+  for (int i = 0; i < 20000; ++i) {
+    const double x = mantissa(random) * std::pow(10.0, exponent(random));
+    xs.insert(xs.end(), {i % 2 ? x : -x, std::round(x * 1000) / 1000, std::round(x)});
+    std::string d = "0.";  // a tie at the 15th digit, as near as a double comes
+    for (int j = 0; j < 15; ++j) d += static_cast<char>('0' + digit(random));
+    xs.push_back(std::strtod((d + "5e" + std::to_string(exponent(random))).c_str(), nullptr));
+    const auto bits = random();  // any double at all
+    double any;
+    std::memcpy(&any, &bits, sizeof any);
+    if (std::isfinite(any)) xs.push_back(any);
+  }
+  std::string first;
+  int differ = 0;
+  for (double x : xs) {
+    for (int k : {0, 1, 2, 3, 6, 10, 17}) {
+      if (format_fixed(x, k) == fixed_by_printf(x, k)) continue;
+      if (differ++ == 0) first = fmt::format("format_fixed({:.17g}, {}) = {}", x, k, format_fixed(x, k));
+    }
+    if (format_given(x) != given_by_fmt(x) && differ++ == 0) first = fmt::format("format_given({:.17g}) = {}", x, format_given(x));
+  }
+  INFO(first);
+  CHECK(differ == 0);
+}
+
+TEST_CASE("append_fixed and append_given add to what the string holds", "[numbers]") {
+  std::string s = "x = ";
+  append_fixed(s, -0.125, 2);
+  s += ", ";
+  append_given(s, 0.00001);
+  s += ", ";
+  append_fixed(s, -0.001, 2);
+  s += ", ";
+  append_given(s, -36.5);
+  CHECK(s == "x = -0.13, 0.00001, 0.00, -36.5");
 }

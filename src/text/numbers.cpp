@@ -1,45 +1,22 @@
 #include "text/numbers.h"
 
-#include <fmt/format.h>
-
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <cstring>
+#include <string_view>
 
 namespace shadestep {
 
-std::string format_fixed(double x, int decimals) {
-  if (!std::isfinite(x)) return x != x ? "nan" : (x > 0 ? "\\infty" : "-\\infty");
-  // 15 significant digits: d.dddddddddddddde±XX.
-  const std::string sci = fmt::format("{:.14e}", std::fabs(x));
-  std::string digits = sci.substr(0, 1) + sci.substr(2, 14);
-  const int exponent = std::atoi(sci.c_str() + 17);
-  // digits[i] has place value 10^(exponent - i); keep places down to 10^-decimals.
-  const int keep = exponent + 1 + decimals;  // how many leading digits survive
-  std::string kept;
-  if (keep <= 0) {
-    // Everything is below the last kept place; only a leading digit ≥ 5 at exactly the
-    // next place can round up.
-    kept = (keep == 0 && digits[0] >= '5') ? "1" : "0";
-  } else {
-    kept = digits.substr(0, std::min<size_t>(keep, digits.size()));
-    while (static_cast<int>(kept.size()) < keep) kept += '0';
-    if (keep < static_cast<int>(digits.size()) && digits[keep] >= '5') {
-      int i = static_cast<int>(kept.size()) - 1;
-      while (i >= 0 && kept[i] == '9') kept[i--] = '0';
-      if (i >= 0) ++kept[i];
-      else kept.insert(kept.begin(), '1');
-    }
-  }
-  // kept is the integer round(|x|·10^decimals); place the decimal point.
-  while (static_cast<int>(kept.size()) <= decimals) kept.insert(kept.begin(), '0');
-  std::string out = kept.substr(0, kept.size() - decimals);
-  if (decimals > 0) out += "." + kept.substr(kept.size() - decimals);
-  const bool zero = out.find_first_not_of("0.") == std::string::npos;
-  return (x < 0 && !zero) ? "-" + out : out;
-}
-
 namespace {
+
+// The exponent of a number to_chars wrote in scientific notation, from its 'e' at e: a sign
+// and two or three digits.
+int exponent_at(const char* e, const char* end) {
+  int n = 0;
+  for (const char* p = e + 2; p < end; ++p) n = n * 10 + (*p - '0');
+  return e[1] == '-' ? -n : n;
+}
 
 // a·b exactly, as hi + lo (Dekker's product, or one fused multiply-add where it is fast).
 void two_product(double a, double b, double& hi, double& lo) {
@@ -73,12 +50,12 @@ constexpr unsigned long long kPow10Int[] = {1ULL,
                                             100000000000000ULL,
                                             1000000000000000ULL};
 
-// round_to without a string, where that is exact: the 15 significant digits format_fixed
-// starts from are M = |x|·10^p rounded to the nearest integer (p = 14 − the exponent of x),
-// found exactly from the product's rounding error. A tie at the 15th digit, digits that
-// round up into a 16th, and values outside the range where 10^p and the result are exact
-// doubles are left to the string (false).
-bool round_fast(double x, int decimals, double& out) {
+// round(|x|·10^decimals) as format_fixed rounds it, without a string where that is exact:
+// the 15 significant digits format_fixed starts from are M = |x|·10^p rounded to the
+// nearest integer (p = 14 − the exponent of x), found exactly from the product's rounding
+// error. A tie at the 15th digit, digits that round up into a 16th, and values outside the
+// range where 10^p and the result are exact doubles are left to the string (false).
+bool round_fast(double x, int decimals, unsigned long long& n) {
   const double a = std::fabs(x);
   if (!(a >= 1e-8 && a < 1e14) || decimals < 0 || decimals > 22) return false;
   int exponent = static_cast<int>(std::floor(std::log10(a)));
@@ -103,7 +80,6 @@ bool round_fast(double x, int decimals, double& out) {
     // m holds the 15 digits; keep those down to 10^-decimals, rounding half up.
     const auto digits = static_cast<unsigned long long>(m);
     const int drop = p - decimals;
-    unsigned long long n;
     if (drop > 15) {
       n = 0;
     } else if (drop > 0) {
@@ -112,51 +88,147 @@ bool round_fast(double x, int decimals, double& out) {
       if (-drop > 3) return false;  // n past 2^53
       n = digits * kPow10Int[-drop];
     }
-    if (n >= (1ULL << 53)) return false;
-    if (n == 0) {
-      out = 0;  // never −0, as format_fixed prints none
-      return true;
-    }
-    const double v = static_cast<double>(n) / kPow10[decimals];  // exact operands: correctly rounded
-    out = x < 0 ? -v : v;
-    return true;
+    return n < (1ULL << 53);
   }
   return false;
 }
 
+// Writes the integer round(|x|·10^decimals), the digits then `zeros` zeros, with the
+// decimal point put in: a 0 before it where the integer has no more digits than decimals,
+// and a minus sign where x is negative and the number printed is not 0.
+void place_point(std::string& out, bool negative, std::string_view digits, int zeros, int decimals) {
+  const bool zero = std::all_of(digits.begin(), digits.end(), [](char c) { return c == '0'; });
+  if (negative && !zero) out += '-';
+  const int length = static_cast<int>(digits.size()) + zeros;
+  if (length <= decimals) out.append(static_cast<size_t>(decimals + 1 - length), '0');
+  out += digits;
+  out.append(static_cast<size_t>(zeros), '0');
+  if (decimals > 0) out.insert(out.end() - decimals, '.');
+}
+
+// format_fixed through the decimal digits of x, for any finite x and places.
+void append_fixed_digits(std::string& out, double x, int decimals) {
+  // 15 significant digits: d.dddddddddddddde±XX. to_chars writes the C locale's point
+  // whatever the process's locale, and allocates nothing.
+  char sci[32];
+  const char* end = std::to_chars(sci, sci + sizeof sci, std::fabs(x), std::chars_format::scientific, 14).ptr;
+  char digits[15];
+  digits[0] = sci[0];
+  std::memcpy(digits + 1, sci + 2, 14);
+  const int exponent = exponent_at(sci + 16, end);
+  // digits[i] has place value 10^(exponent - i); keep places down to 10^-decimals.
+  const int keep = exponent + 1 + decimals;  // how many leading digits survive
+  // The integer round(|x|·10^decimals) is the n digits from `first`, then `zeros` zeros.
+  char kept[16];
+  char* first = kept + 1;  // kept[0] is room for a carry into a new digit
+  int n = 1, zeros = 0;
+  if (keep <= 0) {
+    // Everything is below the last kept place; only a leading digit ≥ 5 at exactly the
+    // next place can round up.
+    *first = (keep == 0 && digits[0] >= '5') ? '1' : '0';
+  } else {
+    n = std::min(keep, 15);
+    zeros = keep - n;
+    std::memcpy(first, digits, static_cast<size_t>(n));
+    if (keep < 15 && digits[keep] >= '5') {
+      int i = n - 1;
+      while (i >= 0 && first[i] == '9') first[i--] = '0';
+      if (i >= 0) {
+        ++first[i];
+      } else {
+        *--first = '1';
+        ++n;
+      }
+    }
+  }
+  place_point(out, x < 0, std::string_view(first, static_cast<size_t>(n)), zeros, decimals);
+}
+
 }  // namespace
+
+void append_fixed(std::string& out, double x, int decimals) {
+  if (!std::isfinite(x)) {
+    out += x != x ? "nan" : (x > 0 ? "\\infty" : "-\\infty");
+    return;
+  }
+  unsigned long long n;
+  if (!round_fast(x, decimals, n)) return append_fixed_digits(out, x, decimals);
+  char digits[24];
+  const char* end = std::to_chars(digits, digits + sizeof digits, n).ptr;
+  place_point(out, x < 0, std::string_view(digits, static_cast<size_t>(end - digits)), 0, decimals);
+}
+
+std::string format_fixed(double x, int decimals) {
+  std::string out;
+  append_fixed(out, x, decimals);
+  return out;
+}
 
 double round_to(double x, int decimals) {
   if (!std::isfinite(x)) return x;
-  double out;
-  if (round_fast(x, decimals, out)) return out;
+  unsigned long long n;
+  if (round_fast(x, decimals, n)) {
+    if (n == 0) return 0;  // never −0, as format_fixed prints none
+    const double v = static_cast<double>(n) / kPow10[decimals];  // exact operands: correctly rounded
+    return x < 0 ? -v : v;
+  }
   // Otherwise through the string. from_chars reads the C locale's decimal point whatever the process's locale (strtod
   // would read "4,25" under de_DE and stop at the ".").
-  const std::string text = format_fixed(x, decimals);
+  std::string text;
+  append_fixed_digits(text, x, decimals);
   double value = 0;
   std::from_chars(text.data(), text.data() + text.size(), value);
   return value;
 }
 
+void append_given(std::string& out, double x) {
+  if (x == 0) {
+    out += '0';  // never "-0"
+    return;
+  }
+  // A whole number below 10^15 (the 2 of 2(N·L)N) is its digits: any decimal with fewer
+  // significant digits is at least 1 away, and doubles there are at most 1 apart.
+  if (std::fabs(x) < 1e15 && x == std::trunc(x)) {
+    char digits[24];
+    const char* end = std::to_chars(digits, digits + sizeof digits, static_cast<long long>(x)).ptr;
+    out.append(digits, static_cast<size_t>(end - digits));
+    return;
+  }
+  // The shortest decimal that reads back as x, as d.ddde±XX; a problem sheet writes
+  // 0.00001, not 1e-05, so the point is placed here.
+  char sci[32];
+  const char* end = std::to_chars(sci, sci + sizeof sci, x, std::chars_format::scientific).ptr;
+  const char* p = sci;
+  if (*p == '-') out += *p++;
+  const char* e = std::find(p, end, 'e');
+  if (e == end) {  // inf or nan
+    out.append(p, end);
+    return;
+  }
+  char digits[24];  // the significant digits, without the point (17 at most)
+  int n = 0;
+  for (; p < e; ++p) {
+    if (*p != '.') digits[n++] = *p;
+  }
+  const int integer_digits = 1 + exponent_at(e, end);
+  if (integer_digits <= 0) {
+    out += "0.";
+    out.append(static_cast<size_t>(-integer_digits), '0');
+    out.append(digits, static_cast<size_t>(n));
+  } else if (integer_digits >= n) {
+    out.append(digits, static_cast<size_t>(n));
+    out.append(static_cast<size_t>(integer_digits - n), '0');
+  } else {
+    out.append(digits, static_cast<size_t>(integer_digits));
+    out += '.';
+    out.append(digits + integer_digits, static_cast<size_t>(n - integer_digits));
+  }
+}
+
 std::string format_given(double x) {
-  if (x == 0) return "0";  // never "-0"
-  const std::string shortest = fmt::format("{}", x);
-  const size_t e = shortest.find('e');
-  if (e == std::string::npos) return shortest;
-  // fmt writes small numbers as 1e-05; a problem sheet writes 0.00001. Move the point.
-  const bool negative = shortest[0] == '-';
-  std::string digits = shortest.substr(negative ? 1 : 0, e - (negative ? 1 : 0));
-  const int exponent = std::atoi(shortest.c_str() + e + 1);
-  const size_t point = digits.find('.');
-  int integer_digits = static_cast<int>(point == std::string::npos ? digits.size() : point);
-  if (point != std::string::npos) digits.erase(point, 1);
-  integer_digits += exponent;
   std::string out;
-  if (integer_digits <= 0) out = "0." + std::string(static_cast<size_t>(-integer_digits), '0') + digits;
-  else if (integer_digits >= static_cast<int>(digits.size()))
-    out = digits + std::string(static_cast<size_t>(integer_digits) - digits.size(), '0');
-  else out = digits.substr(0, static_cast<size_t>(integer_digits)) + "." + digits.substr(static_cast<size_t>(integer_digits));
-  return negative ? "-" + out : out;
+  append_given(out, x);
+  return out;
 }
 
 }  // namespace shadestep

@@ -9,6 +9,8 @@ namespace shadestep {
 // Rounding is done on the decimal digits of x (to 15 significant figures), so a value a
 // person computes as 4.525 rounds to 4.53 even though the double nearest to it is 4.52499….
 std::string format_fixed(double x, int decimals);
+// The same, appended to out: formulas and tables are written into one buffer.
+void append_fixed(std::string& out, double x, int decimals);
 
 // The value of format_fixed(x, decimals): what a person who writes the rounded number carries.
 double round_to(double x, int decimals);
@@ -16,5 +18,6 @@ double round_to(double x, int decimals);
 // A given number as the problem wrote it: the shortest decimal that reads back as x,
 // in fixed notation (0.00001, never 1e-05).
 std::string format_given(double x);
+void append_given(std::string& out, double x);
 
 }  // namespace shadestep
