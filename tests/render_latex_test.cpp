@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <string>
+#include <string_view>
+
 #include "derive/derivation.h"
 #include "math/expr.h"
 #include "text/latex.h"
@@ -55,6 +58,60 @@ TEST_CASE("A Markdown line is cut between characters, never inside one", "[latex
 TEST_CASE("Symbols of the program's own sentences become text commands", "[latex]") {
   CHECK(latex_escape_text("1 \u2212 u, N\u00b7L, \u00b12") == "1 \\textminus{} u, N\\textperiodcentered{}L, \\textpm{}2");
   CHECK(latex_escape_text("caf\u00e9") == "caf\u00e9");  // Latin letters go to pdflatex as they are
+}
+
+TEST_CASE("Every byte is escaped as the rules say, alone and between plain text", "[latex]") {
+  // The rules, byte by byte, written out here rather than looked up in a table.
+  const auto markdown = [](unsigned char c) -> std::string {
+    if (c == static_cast<unsigned char>(list_break()[0])) return "";
+    if (std::string_view("\\`*_[]<>$|#~&").find(static_cast<char>(c)) != std::string_view::npos) return "\\" + std::string(1, static_cast<char>(c));
+    return std::string(1, static_cast<char>(c));
+  };
+  const auto latex = [](unsigned char c) -> std::string {
+    if (c == static_cast<unsigned char>(list_break()[0])) return "\\hspace{0pt plus 1fil}\\penalty0\\hspace{0pt plus -1fil}";
+    if (c < 0x20 && c != '\n' && c != '\t') return "";
+    switch (c) {
+      case '#': return "\\#";
+      case '$': return "\\$";
+      case '%': return "\\%";
+      case '&': return "\\&";
+      case '_': return "\\_";
+      case '{': return "\\{";
+      case '}': return "\\}";
+      case '~': return "\\textasciitilde{}";
+      case '^': return "\\textasciicircum{}";
+      case '\\': return "\\textbackslash{}";
+      case '<': return "\\textless{}";
+      case '>': return "\\textgreater{}";
+      case '|': return "\\textbar{}";
+      default: return std::string(1, static_cast<char>(c));  // a lone byte beyond ASCII too: no symbol is one byte
+    }
+  };
+  std::string all, all_markdown, all_latex;
+  for (int b = 0; b < 256; ++b) {
+    const auto c = static_cast<unsigned char>(b);
+    const std::string one(1, static_cast<char>(c));
+    INFO("byte " << b);
+    CHECK(markdown_escape(one) == markdown(c));
+    CHECK(latex_escape_text(one) == latex(c));
+    CHECK(markdown_escape("ab" + one + "cd") == "ab" + markdown(c) + "cd");
+    CHECK(latex_escape_text("ab" + one + "cd") == "ab" + latex(c) + "cd");
+    if (b >= 0x80) continue;  // bytes beyond ASCII side by side could make a symbol
+    all += one;
+    all_markdown += markdown(c);
+    all_latex += latex(c);
+  }
+  CHECK(markdown_escape(all) == all_markdown);
+  CHECK(latex_escape_text(all) == all_latex);
+}
+
+TEST_CASE("A symbol is replaced only when all of its bytes are there", "[latex]") {
+  CHECK(latex_escape_text("\u2212\u2212") == "\\textminus{}\\textminus{}");
+  CHECK(latex_escape_text("a\u2014") == "a---");
+  CHECK(latex_escape_text("\u00d7b") == "\\texttimes{}b");
+  CHECK(latex_escape_text("a\xE2\x88") == "a\xE2\x88");  // the first two bytes of −, cut off
+  CHECK(latex_escape_text("\xE2" "b") == "\xE2" "b");
+  CHECK(latex_escape_text("\u00e9\u00d7") == "\u00e9\\texttimes{}");  // é and × share their first byte
 }
 
 TEST_CASE("Names in math are single letters, upright words, or escaped text", "[latex]") {

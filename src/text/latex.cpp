@@ -1,7 +1,9 @@
 #include "text/latex.h"
 
+#include <array>
 #include <cctype>
 #include <string_view>
+#include <utility>
 
 #include "text/rich_text.h"
 #include "text/utf8.h"
@@ -21,48 +23,78 @@ constexpr Symbol kSymbols[] = {
     {"\u2013", "--"},                   {"\u2014", "---"},                  {"\u2019", "'"},
 };
 
+// What each byte of text becomes in LaTeX, looked up once per byte: itself, `text` (nothing,
+// for a control character TeX rejects), or, at the first byte of one of kSymbols, that
+// symbol's command when the rest of it follows.
+enum class Code : unsigned char { AsIs, Text, Symbol };
+struct LatexCodes {
+  Code code[256] = {};
+  std::string_view text[256] = {};
+};
+
+constexpr LatexCodes make_latex_codes() {
+  LatexCodes t;
+  for (int c = 0; c < 0x20; ++c) {
+    if (c != '\n' && c != '\t') t.code[c] = Code::Text;  // TeX rejects control characters: nothing
+  }
+  // A break that leaves the line short (the fil glue ends it) and, where the line goes
+  // on, cancels out: the two glues add up to nothing.
+  t.text[static_cast<unsigned char>(kListBreak)] = "\\hspace{0pt plus 1fil}\\penalty0\\hspace{0pt plus -1fil}";
+  // A plain " prints as itself under T1, which every frame loads (and KaTeX, which renders
+  // names in Markdown math, knows no \textquotedbl).
+  const std::pair<char, std::string_view> specials[] = {
+      {'#', "\\#"}, {'$', "\\$"}, {'%', "\\%"}, {'&', "\\&"}, {'_', "\\_"}, {'{', "\\{"}, {'}', "\\}"},
+      {'~', "\\textasciitilde{}"}, {'^', "\\textasciicircum{}"}, {'\\', "\\textbackslash{}"},
+      {'<', "\\textless{}"}, {'>', "\\textgreater{}"}, {'|', "\\textbar{}"},
+  };
+  for (const auto& [c, text] : specials) {
+    t.code[static_cast<unsigned char>(c)] = Code::Text;
+    t.text[static_cast<unsigned char>(c)] = text;
+  }
+  // Other bytes beyond ASCII go to pdflatex as they are: its utf8 input sets Latin letters and accents.
+  for (const auto& sym : kSymbols) t.code[static_cast<unsigned char>(sym.utf8[0])] = Code::Symbol;
+  return t;
+}
+
+constexpr LatexCodes kLatexCodes = make_latex_codes();
+
+// Markdown: a byte that would start emphasis, code, links or math gets a backslash; a list
+// break is nothing (Markdown leaves line breaking to the reader).
+enum class MarkdownCode : unsigned char { AsIs, Escape, Drop };
+constexpr std::array<MarkdownCode, 256> kMarkdownCodes = [] {
+  std::array<MarkdownCode, 256> t{};
+  for (char c : std::string_view("\\`*_[]<>$|#~&")) t[static_cast<unsigned char>(c)] = MarkdownCode::Escape;
+  t[static_cast<unsigned char>(kListBreak)] = MarkdownCode::Drop;
+  return t;
+}();
+
 }  // namespace
 
 std::string latex_escape_text(const std::string& text) {
   std::string out;
+  out.reserve(text.size() + 16);
+  size_t as_is = 0;  // where the bytes not yet written, which print as themselves, start
   for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (static_cast<unsigned char>(c) >= 0x80) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const Code code = kLatexCodes.code[c];
+    if (code == Code::AsIs) continue;
+    std::string_view replacement = kLatexCodes.text[c];
+    size_t length = 1;
+    if (code == Code::Symbol) {
       const Symbol* hit = nullptr;
       for (const auto& sym : kSymbols) {
         if (text.compare(i, sym.utf8.size(), sym.utf8) == 0) hit = &sym;
       }
-      if (hit) {
-        out += hit->latex;
-        i += hit->utf8.size() - 1;
-      } else {
-        out += c;  // pdflatex's utf8 input sets Latin letters and accents
-      }
-      continue;
+      if (!hit) continue;
+      replacement = hit->latex;
+      length = hit->utf8.size();
     }
-    if (c == kListBreak) {
-      // A break that leaves the line short (the fil glue ends it) and, where the line goes
-      // on, cancels out: the two glues add up to nothing.
-      out += "\\hspace{0pt plus 1fil}\\penalty0\\hspace{0pt plus -1fil}";
-      continue;
-    }
-    if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') continue;  // TeX rejects control characters
-    // A plain " prints as itself under T1, which every frame loads (and KaTeX, which renders
-    // names in Markdown math, knows no \textquotedbl).
-    switch (c) {
-      case '#': case '$': case '%': case '&': case '_': case '{': case '}':
-        out += '\\';
-        out += c;
-        break;
-      case '~': out += "\\textasciitilde{}"; break;
-      case '^': out += "\\textasciicircum{}"; break;
-      case '\\': out += "\\textbackslash{}"; break;
-      case '<': out += "\\textless{}"; break;
-      case '>': out += "\\textgreater{}"; break;
-      case '|': out += "\\textbar{}"; break;
-      default: out += c;
-    }
+    out.append(text, as_is, i - as_is);
+    out += replacement;
+    i += length - 1;
+    as_is = i + 1;
   }
+  out.append(text, as_is, std::string::npos);
   return out;
 }
 
@@ -83,11 +115,19 @@ std::string latex_name(const std::string& name) {
 
 std::string markdown_escape(const std::string& text) {
   std::string out;
-  for (char c : text) {
-    if (c == kListBreak) continue;  // Markdown leaves line breaking to the reader
-    if (std::string_view("\\`*_[]<>$|#~&").find(c) != std::string_view::npos) out += '\\';
-    out += c;
+  out.reserve(text.size() + 8);
+  size_t as_is = 0;  // where the bytes not yet written, which print as themselves, start
+  for (size_t i = 0; i < text.size(); ++i) {
+    const MarkdownCode code = kMarkdownCodes[static_cast<unsigned char>(text[i])];
+    if (code == MarkdownCode::AsIs) continue;
+    out.append(text, as_is, i - as_is);
+    if (code == MarkdownCode::Escape) {
+      out += '\\';
+      out += text[i];
+    }
+    as_is = i + 1;
   }
+  out.append(text, as_is, std::string::npos);
   return out;
 }
 

@@ -14,14 +14,17 @@ std::string list_break() { return std::string(1, kListBreak); }
 
 std::string render_rich(const std::string& rich, const std::function<std::string(const std::string&)>& escape_text,
                         const std::function<std::string(const std::string&)>& wrap_math) {
-  std::string out;
+  std::string out, piece;  // piece: each run in turn, in one buffer
+  out.reserve(rich.size() + rich.size() / 4);
   size_t i = 0;
   while (i < rich.size()) {
     const size_t open = rich.find(kOpen, i);
-    out += escape_text(rich.substr(i, open == std::string::npos ? std::string::npos : open - i));
+    piece.assign(rich, i, open == std::string::npos ? std::string::npos : open - i);
+    out += escape_text(piece);
     if (open == std::string::npos) break;
     const size_t close = rich.find(kClose, open);
-    out += wrap_math(rich.substr(open + 1, close - open - 1));
+    piece.assign(rich, open + 1, close - open - 1);
+    out += wrap_math(piece);
     i = close == std::string::npos ? rich.size() : close + 1;
   }
   return out;
