@@ -1,7 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <filesystem>
+#include <string_view>
+#include <utility>
+
 #include "derive/derivation.h"
+#include "derive/solver.h"
 #include "math/expr.h"
+#include "test_support.h"
 
 using namespace shadestep;
 
@@ -160,4 +167,45 @@ TEST_CASE("colours multiply channel by channel, and a number applies to every ch
   CHECK(sum.kind == ValueKind::Colour);
   CHECK(sum[2] == Approx(2.2).margin(1e-12));
   CHECK_THROWS_AS(evaluate<double>(e, e.dot(e.ref(0), e.ref(1)), lookup), std::logic_error);
+}
+
+TEST_CASE("a quantity's printed text is made once, and made again once it is marked written", "[expr]") {
+  DerivationBuilder b(2, Carry::Exact);
+  const QuantityId k = b.given({Technique::Given, Kind::u}, "u", Value::number(1 / std::sqrt(3.0)));
+  const Derivation& d = b.so_far();
+  const RefText& first = d.ref_text(k);
+  CHECK(&d.ref_text(k) == &first);  // the same text, not a copy
+  CHECK(first.number == "0.5773502691896258");  // as given: the shortest decimal that reads back
+  b.mark_written(k);  // written as 1/sqrt(3): printed rounded
+  CHECK(d.ref_text(k).number == "0.58");
+}
+
+TEST_CASE("equation_latex writes each step's forms joined, and the terms cut its forms, in every problem", "[expr]") {
+  for (const auto& entry : std::filesystem::directory_iterator(testing::source_path("problems"))) {
+    if (entry.path().extension() != ".json") continue;
+    for (const Carry carry : {Carry::Exact, Carry::Displayed}) {
+      SolveOptions o;
+      o.carry = carry;
+      const Derivation d = solve(load_problem(entry.path().string()), o);
+      for (const Step& s : d.steps()) {
+        INFO(entry.path().filename().string() << " " << d.name(s));
+        const EquationForms f = equation_forms(d, s);
+        std::string joined;
+        for (const std::string_view part : equation_parts(f)) {
+          if (!joined.empty()) joined += " = ";
+          joined += part;
+        }
+        CHECK(equation_latex(d, s) == joined);
+        for (const auto& [form, starts] : {std::pair{&f.symbolic, &f.symbolic_terms}, std::pair{&f.substituted, &f.substituted_terms}}) {
+          REQUIRE(!starts->empty());
+          CHECK(starts->front() == 0);
+          for (size_t t = 1; t < starts->size(); ++t) {
+            CHECK((*starts)[t] > (*starts)[t - 1]);
+            const std::string sign = form->substr((*starts)[t], 3);
+            CHECK((sign == " + " || sign == " - "));
+          }
+        }
+      }
+    }
+  }
 }

@@ -14,16 +14,49 @@ using namespace shadestep;
 namespace {
 
 // A step's forms as the given strings, as rendering its tree would give them.
-EquationForms step(const std::string& symbol, std::vector<std::string> symbolic_terms,
-                   std::vector<std::string> substituted_terms, const std::string& result) {
+EquationForms step(const std::string& symbol, const std::vector<std::string>& symbolic_terms,
+                   const std::vector<std::string>& substituted_terms, const std::string& result) {
   EquationForms s;
   s.symbol = symbol;
-  for (const auto& t : symbolic_terms) s.symbolic += t;
-  for (const auto& t : substituted_terms) s.substituted += t;
-  s.symbolic_terms = std::move(symbolic_terms);
-  s.substituted_terms = std::move(substituted_terms);
+  for (const auto& t : symbolic_terms) {
+    s.symbolic_terms.push_back(s.symbolic.size());
+    s.symbolic += t;
+  }
+  for (const auto& t : substituted_terms) {
+    s.substituted_terms.push_back(s.substituted.size());
+    s.substituted += t;
+  }
   s.result = result;
   return s;
+}
+
+// Quantities 0, 1, 2 are a, b, c; b is the negative number −2, the others 3.
+class AbcLookup final : public RenderLookup {
+ public:
+  AbcLookup() {
+    for (QuantityId q = 0; q < 3; ++q) {
+      texts_[q] = RefText{std::string(1, static_cast<char>('a' + q)), false, q == 1 ? "-2" : "3", false, q == 1, {}};
+      values_[q] = Value::number(q == 1 ? -2 : 3);
+    }
+  }
+  const RefText& text(QuantityId q) const override { return texts_[q]; }
+  const Value& value(QuantityId q) const override { return values_[q]; }
+
+ private:
+  RefText texts_[3];
+  Value values_[3];
+};
+
+// A form and its top-level terms, cut where render_terms says each starts.
+std::vector<std::string> terms(const ExprPool& p, ExprId e, bool substituted, const std::string& before = "") {
+  std::string out = before;
+  const std::vector<size_t> starts = render_terms(p, e, AbcLookup(), substituted, out);
+  std::vector<std::string> cut;
+  for (size_t t = 0; t < starts.size(); ++t) {
+    cut.push_back(out.substr(starts[t], (t + 1 < starts.size() ? starts[t + 1] : out.size()) - starts[t]));
+  }
+  if (!starts.empty()) CHECK(out.substr(0, starts[0]) == before);
+  return cut;
 }
 
 }  // namespace
@@ -149,17 +182,26 @@ TEST_CASE("Math width counts a fraction as the wider of its parts and commands a
 }
 
 TEST_CASE("Sums render as their top-level terms, each after the first with its sign", "[latex][expr]") {
-  // Quantities 0, 1, 2 are a, b, c; b is the negative number −2, the others 3.
-  const RenderLookup lookup{[](QuantityId q) {
-                              const std::string name(1, static_cast<char>('a' + q));
-                              return RefText{name, false, q == 1 ? "-2" : "3", false, q == 1, {}};
-                            },
-                            [](QuantityId q) { return Value::number(q == 1 ? -2 : 3); }};
   ExprPool p;
   const ExprId e = p.add({p.ref(0), p.mul({p.ref(1), p.ref(2)}), p.ref(1)});
-  CHECK(render_terms(p, e, lookup, false) == std::vector<std::string>{"a", " + b c", " + b"});
-  CHECK(render_terms(p, e, lookup, true) == std::vector<std::string>{"3", " + (-2) \\times 3", " + (-2)"});
-  CHECK(render_substituted(p, e, lookup) == "3 + (-2) \\times 3 + (-2)");
-  CHECK(render_terms(p, p.sub(p.ref(0), p.ref(2)), lookup, false) == std::vector<std::string>{"a", " - c"});
-  CHECK(render_terms(p, p.mul({p.ref(0), p.ref(2)}), lookup, false) == std::vector<std::string>{"a c"});
+  CHECK(terms(p, e, false) == std::vector<std::string>{"a", " + b c", " + b"});
+  CHECK(terms(p, e, true) == std::vector<std::string>{"3", " + (-2) \\times 3", " + (-2)"});
+  std::string substituted = "x = ";  // appended to what the buffer holds
+  render_substituted(p, e, AbcLookup(), substituted);
+  CHECK(substituted == "x = 3 + (-2) \\times 3 + (-2)");
+  CHECK(terms(p, p.sub(p.ref(0), p.ref(2)), false) == std::vector<std::string>{"a", " - c"});
+  CHECK(terms(p, p.mul({p.ref(0), p.ref(2)}), false) == std::vector<std::string>{"a c"});
+  // The offsets are into the whole buffer, after whatever it held.
+  CHECK(terms(p, e, false, "I = ") == std::vector<std::string>{"a", " + b c", " + b"});
+}
+
+TEST_CASE("A bracket put in before a piece keeps the terms' offsets", "[latex][expr]") {
+  // (a + b) b − b^c, b being −2: the sum and the negative numbers are bracketed once written.
+  ExprPool p;
+  const ExprId e = p.sub(p.mul({p.add({p.ref(0), p.ref(1)}), p.ref(1)}), p.pow(p.ref(1), p.ref(2)));
+  CHECK(terms(p, e, false) == std::vector<std::string>{"(a + b) b", " - b^{c}"});
+  CHECK(terms(p, e, true) == std::vector<std::string>{"(3 + (-2)) \\times (-2)", " - (-2)^{3}"});
+  std::string symbolic;
+  render_symbolic(p, e, AbcLookup(), symbolic);
+  CHECK(symbolic == "(a + b) b - b^{c}");
 }

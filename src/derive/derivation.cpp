@@ -8,20 +8,28 @@
 
 namespace shadestep {
 
-std::string vector_latex(const std::vector<std::string>& components, bool drop_trivial) {
+void append_vector_latex(std::string& out, const std::string_view (&components)[3], bool drop_trivial) {
   static const char* const kUnit[] = {"\\hat{i}", "\\hat{j}", "\\hat{k}"};
-  std::string s;
+  bool empty = true;
   for (size_t i = 0; i < 3; ++i) {
-    std::string c = components[i];
+    std::string_view c = components[i];
     if (c == "0") continue;  // an exact zero (a rounded one prints as 0.00)
     const bool negative = c[0] == '-';
-    if (negative) c = c.substr(1);
-    if (drop_trivial && c == "1") c.clear();
-    if (s.empty()) s += negative ? "-" : "";
-    else s += negative ? " - " : " + ";
-    s += c + kUnit[i];
+    if (negative) c.remove_prefix(1);
+    if (drop_trivial && c == "1") c = {};
+    if (empty) out += negative ? "-" : "";
+    else out += negative ? " - " : " + ";
+    out += c;
+    out += kUnit[i];
+    empty = false;
   }
-  return s.empty() ? "\\mathbf{0}" : s;
+  if (empty) out += "\\mathbf{0}";
+}
+
+std::string vector_latex(const std::vector<std::string>& components, bool drop_trivial) {
+  std::string s;
+  append_vector_latex(s, {components[0], components[1], components[2]}, drop_trivial);
+  return s;
 }
 
 // ---- Derivation ----------------------------------------------------------------------
@@ -50,23 +58,37 @@ std::optional<QuantityId> Derivation::result(Technique t) const {
 }
 
 std::string Derivation::display(const Value& v) const {
-  switch (v.kind) {
-    case ValueKind::Number: return format_fixed(v.c.x, decimals_);
-    case ValueKind::Vector: {
-      std::vector<std::string> c;
-      for (int i = 0; i < 3; ++i) c.push_back(v[i] == 0 ? "0" : format_fixed(v[i], decimals_));
-      return vector_latex(c, false);
-    }
-    case ValueKind::Colour:
-      return "(" + format_fixed(v[0], decimals_) + ", " + format_fixed(v[1], decimals_) + ", " +
-             format_fixed(v[2], decimals_) + ")";
-  }
-  return "";
+  std::string out;
+  append_display(out, v);
+  return out;
 }
 
-RefText Derivation::ref_text(QuantityId id) const {
-  if (!built_) return make_ref_text(id);
-  if (ref_texts_.size() != quantities_.size()) ref_texts_.assign(quantities_.size(), std::nullopt);
+void Derivation::append_display(std::string& out, const Value& v) const {
+  switch (v.kind) {
+    case ValueKind::Number: append_fixed(out, v.c.x, decimals_); break;
+    case ValueKind::Vector: {
+      std::string c[3];  // short enough not to allocate
+      for (int i = 0; i < 3; ++i) {
+        if (v[i] == 0) c[i] = "0";
+        else append_fixed(c[i], v[i], decimals_);
+      }
+      append_vector_latex(out, {c[0], c[1], c[2]}, false);
+      break;
+    }
+    case ValueKind::Colour:
+      for (int i = 0; i < 3; ++i) {
+        out += i == 0 ? "(" : ", ";
+        append_fixed(out, v[i], decimals_);
+      }
+      out += ')';
+      break;
+  }
+}
+
+const RefText& Derivation::ref_text(QuantityId id) const {
+  // Quantities are only ever added, so the cache grows with them (and only between renderings,
+  // which hold references into it).
+  if (ref_texts_.size() < quantities_.size()) ref_texts_.resize(quantities_.size());
   std::optional<RefText>& cached = ref_texts_[id];
   if (!cached) cached = make_ref_text(id);
   return *cached;
@@ -103,10 +125,6 @@ RefText Derivation::make_ref_text(QuantityId id) const {
       break;
   }
   return t;
-}
-
-RenderLookup Derivation::render_lookup() const {
-  return {[this](QuantityId q) { return ref_text(q); }, [this](QuantityId q) { return quantities_[q].carried; }};
 }
 
 bool holds(const Choice& c, const std::vector<Value>& carried) {
@@ -208,22 +226,33 @@ ExprId DerivationBuilder::formula_of(QuantityId q) {
 
 // ---- equations -------------------------------------------------------------------------
 
-EquationForms equation_forms(const Derivation& d, const Step& s) {
-  const RenderLookup lookup = d.render_lookup();
-  const ExprPool& pool = d.pool();
-  // A step a clamp zeroes whole (the diffuse part of a light behind the surface) is 0; its
-  // remark says why.
-  if (clamped_to_zero(pool, s.formula, lookup.value)) return {d.quantity(s).symbol, "0", "0", "0", {"0"}, {"0"}};
-  return {d.quantity(s).symbol,
-          render_symbolic(pool, s.formula, lookup),
-          render_substituted(pool, s.formula, lookup),
-          d.display(d.value(s)),
-          render_terms(pool, s.formula, lookup, false),
-          render_terms(pool, s.formula, lookup, true)};
+namespace {
+
+// A step a clamp zeroes whole (the diffuse part of a light behind the surface) is 0; its
+// remark says why.
+bool zero_step(const Derivation& d, const Step& s) {
+  return clamped_to_zero(d.pool(), s.formula, [&d](QuantityId q) -> const Value& { return d.carried(q); });
 }
 
-std::vector<std::string> equation_parts(const EquationForms& f) {
-  std::vector<std::string> parts{f.symbol};
+}  // namespace
+
+EquationForms equation_forms(const Derivation& d, const Step& s) {
+  EquationForms f;
+  f.symbol = d.quantity(s).symbol;
+  if (zero_step(d, s)) {
+    f.symbolic = f.substituted = f.result = "0";
+    f.symbolic_terms = f.substituted_terms = {0};
+    return f;
+  }
+  const DerivationLookup lookup(d);
+  f.symbolic_terms = render_terms(d.pool(), s.formula, lookup, false, f.symbolic);
+  f.substituted_terms = render_terms(d.pool(), s.formula, lookup, true, f.substituted);
+  d.append_display(f.result, d.value(s));
+  return f;
+}
+
+std::vector<std::string_view> equation_parts(const EquationForms& f) {
+  std::vector<std::string_view> parts{f.symbol};
   for (const std::string* form : {&f.symbolic, &f.substituted, &f.result}) {
     if (*form != parts.back()) parts.push_back(*form);
   }
@@ -231,8 +260,32 @@ std::vector<std::string> equation_parts(const EquationForms& f) {
 }
 
 std::string equation_latex(const Derivation& d, const Step& s) {
+  // The parts of equation_parts, each written after " = " and taken back out if it only
+  // repeats the part before it.
   std::string out;
-  for (const auto& part : equation_parts(equation_forms(d, s))) out += (out.empty() ? "" : " = ") + part;
+  out.reserve(256);
+  out += d.quantity(s).symbol;
+  size_t last = 0, last_size = out.size();  // the part before
+  const auto part = [&](auto write) {
+    out += " = ";
+    const size_t start = out.size();
+    write();
+    const size_t size = out.size() - start;
+    if (size == last_size && out.compare(start, size, out, last, last_size) == 0) {
+      out.resize(start - 3);
+    } else {
+      last = start;
+      last_size = size;
+    }
+  };
+  if (zero_step(d, s)) {
+    part([&] { out += '0'; });
+    return out;
+  }
+  const DerivationLookup lookup(d);
+  part([&] { render_symbolic(d.pool(), s.formula, lookup, out); });
+  part([&] { render_substituted(d.pool(), s.formula, lookup, out); });
+  part([&] { d.append_display(out, d.value(s)); });
   return out;
 }
 

@@ -100,9 +100,10 @@ class Derivation {
 
   // The value rounded and printed for display.
   std::string display(const Value& v) const;
-  // How a quantity prints inside a formula, and what printing a formula needs.
-  RefText ref_text(QuantityId q) const;
-  RenderLookup render_lookup() const;
+  void append_display(std::string& out, const Value& v) const;
+  // How a quantity prints inside a formula: made once per quantity, when first asked for,
+  // and valid while the derivation does not change.
+  const RefText& ref_text(QuantityId q) const;
 
  private:
   friend class DerivationBuilder;
@@ -120,9 +121,19 @@ class Derivation {
   std::vector<Choice> choices_;
   bool several_points_ = false;
   // ref_text of each quantity, made when first asked for: a quantity is printed in every
-  // formula that reads it. Filled only once the derivation is built (it does not change).
+  // formula that reads it. A quantity does not change once added, except to be marked written.
   mutable std::vector<std::optional<RefText>> ref_texts_;
-  bool built_ = false;
+};
+
+// What printing a formula needs of a derivation: how its quantities print, and their carried values.
+class DerivationLookup final : public RenderLookup {
+ public:
+  explicit DerivationLookup(const Derivation& d) : d_(d) {}
+  const RefText& text(QuantityId q) const override { return d_.ref_text(q); }
+  const Value& value(QuantityId q) const override { return d_.carried(q); }
+
+ private:
+  const Derivation& d_;
 };
 
 class DerivationBuilder;
@@ -147,7 +158,10 @@ class DerivationBuilder {
   QuantityId given(StepId id, std::string symbol, Value value);
   // Marks a given datum as written as an expression, which formulas print rounded like a
   // result (0.58, not 0.5773502691896258); Given prints the expression.
-  void mark_written(QuantityId q) { d_.quantities_[q].written = true; }
+  void mark_written(QuantityId q) {
+    d_.quantities_[q].written = true;
+    if (q < d_.ref_texts_.size()) d_.ref_texts_[q].reset();  // it prints differently now
+  }
   // Evaluates formula over the carried values of what it reads, and appends the step.
   QuantityId step(StepId id, std::string title, std::string symbol, ExprId formula, bool symbol_compound = false);
   // Adds a sentence to the step just added, or, before any step, to the first one.
@@ -171,10 +185,7 @@ class DerivationBuilder {
   // The formula of the step computing q; q's own Ref for a given datum.
   ExprId formula_of(QuantityId q);
 
-  Derivation build() && {
-    d_.built_ = true;
-    return std::move(d_);
-  }
+  Derivation build() && { return std::move(d_); }
 
  private:
   QuantityId add_quantity(StepId id, std::string symbol, bool compound, bool given, Value value);
@@ -189,16 +200,19 @@ class DerivationBuilder {
 // with any form that only repeats the one before it left out. Rendered from the tree.
 struct EquationForms {
   std::string symbol, symbolic, substituted, result;
-  // symbolic and substituted split into their top-level terms (see render_terms).
-  std::vector<std::string> symbolic_terms, substituted_terms;
+  // Where each top-level term of symbolic and of substituted starts (see render_terms).
+  std::vector<size_t> symbolic_terms, substituted_terms;
 };
 EquationForms equation_forms(const Derivation& d, const Step& s);
-std::vector<std::string> equation_parts(const EquationForms& f);
+// The forms written, each a view into f.
+std::vector<std::string_view> equation_parts(const EquationForms& f);
+// The parts joined by " = ", written straight into one string.
 std::string equation_latex(const Derivation& d, const Step& s);
 
 // A vector in the notes' form "a\hat{i} + b\hat{j} + c\hat{k}", from component strings.
 // Components that are exactly "0" are left out; given vectors also drop unit coefficients
 // (\hat{i} + \hat{j} + \hat{k}), as the notes write them.
 std::string vector_latex(const std::vector<std::string>& components, bool drop_trivial);
+void append_vector_latex(std::string& out, const std::string_view (&components)[3], bool drop_trivial);
 
 }  // namespace shadestep

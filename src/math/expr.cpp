@@ -58,111 +58,174 @@ enum Binding {
   kAtom = 5,     // a name, a number ≥ 0, \frac{}{}, |a|, [a], a^n
 };
 
-struct Piece {
-  std::string text;
+// What a rendered piece is, beside its text.
+struct Shape {
   Binding binding;
   bool vector = false;  // a vector written out as a sum of components
 };
 
-std::string paren(const Piece& p, Binding at_least) {
-  return p.binding < at_least ? "(" + p.text + ")" : p.text;
-}
-
+// Writes a formula into out. A piece that must be bracketed where it stands is written
+// first and its "(" put in before it afterwards: whether it needs one depends on what it
+// turned out to be (a negative number, a sum with one term left).
 class Renderer {
  public:
-  Renderer(const ExprPool& pool, const RenderLookup& lookup, bool substituted)
-      : pool_(pool), lookup_(lookup), substituted_(substituted) {}
+  Renderer(const ExprPool& pool, const RenderLookup& lookup, bool substituted, std::string& out)
+      : pool_(pool), lookup_(lookup), substituted_(substituted), out_(out) {}
 
-  Piece render(ExprId e) const {
+  Shape render(ExprId e) {
     const Node& n = pool_.node(e);
     switch (n.op) {
       case Op::Ref: {
-        const RefText t = lookup_.text(n.ref);
-        if (!substituted_) return {t.symbol, t.symbol_compound ? kDotLike : kAtom};
-        return {t.number, (t.number_vector || t.number_negative) ? kSum : kAtom, t.number_vector};
+        const RefText& t = lookup_.text(n.ref);
+        if (!substituted_) {
+          out_ += t.symbol;
+          return {t.symbol_compound ? kDotLike : kAtom};
+        }
+        out_ += t.number;
+        return {(t.number_vector || t.number_negative) ? kSum : kAtom, t.number_vector};
       }
       case Op::Const:
-        return {format_given(n.constant), n.constant < 0 ? kSum : kAtom};
+        append_given(out_, n.constant);
+        return {n.constant < 0 ? kSum : kAtom};
       case Op::Bracket:
-        return {"\\left[" + render(arg(e, 0)).text + "\\right]", kAtom};
+        out_ += "\\left[";
+        render(arg(e, 0));
+        out_ += "\\right]";
+        return {kAtom};
       // A clamp that lets its argument through prints as the argument; one that zeroes it
-      // takes its whole term out of the sum around it (see terms()).
+      // takes its whole term out of the sum around it (see sum()).
       case Op::Max0: return render(arg(e, 0));
       case Op::AsColour: return render(arg(e, 0));  // "a number applies to every channel" goes without saying
       case Op::IfLit: return render(arg(e, 1));
       // A cap is part of the formula as the lecturer sets it, so it is always written.
-      case Op::Min1: return {"\\min\\left(1, " + render(arg(e, 0)).text + "\\right)", kAtom};
+      case Op::Min1:
+        out_ += "\\min\\left(1, ";
+        render(arg(e, 0));
+        out_ += "\\right)";
+        return {kAtom};
       case Op::Add:
-      case Op::Sub: {
-        const std::vector<std::string> t = terms(e);
+      case Op::Sub:
         if (n.op == Op::Add && kept(e) == 1) return render(first_kept(e));
-        std::string s;
-        for (const auto& term : t) s += term;
-        return {s, kSum};
-      }
-      case Op::Mul: {
-        std::string s;
+        sum(e, nullptr);
+        return {kSum};
+      case Op::Mul:
         for (size_t i = 0; i < n.count; ++i) {
-          const Piece p = render(arg(e, i));
-          if (i > 0) s += substituted_ ? " \\times " : " ";
-          s += paren(p, kProduct);
+          if (i > 0) out_ += substituted_ ? " \\times " : " ";
+          bracketed(arg(e, i), kProduct);
         }
-        return {s, kProduct};
-      }
+        return {kProduct};
       case Op::Div:
-        return {"\\frac{" + render(arg(e, 0)).text + "}{" + render(arg(e, 1)).text + "}", kAtom};
+        out_ += "\\frac{";
+        render(arg(e, 0));
+        out_ += "}{";
+        render(arg(e, 1));
+        out_ += '}';
+        return {kAtom};
       case Op::Pow:
-        return {paren(render(arg(e, 0)), kAtom) + "^{" + render(arg(e, 1)).text + "}", kAtom};
+        bracketed(arg(e, 0), kAtom);
+        out_ += "^{";
+        render(arg(e, 1));
+        out_ += '}';
+        return {kAtom};
       case Op::Dot:
-      case Op::Cross: {
-        const char* sign = n.op == Op::Dot ? " \\cdot " : " \\times ";
-        return {paren(render(arg(e, 0)), kProduct) + sign + paren(render(arg(e, 1)), kProduct), kDotLike};
-      }
+      case Op::Cross:
+        bracketed(arg(e, 0), kProduct);
+        out_ += n.op == Op::Dot ? " \\cdot " : " \\times ";
+        bracketed(arg(e, 1), kProduct);
+        return {kDotLike};
       case Op::Length: {
         const ExprId a = arg(e, 0);
         if (substituted_ && pool_.node(a).op == Op::Ref) {
           // |v| with the numbers in is the square root of the sum of squares, as on paper.
-          const RefText t = lookup_.text(pool_.node(a).ref);
-          std::string s;
+          const RefText& t = lookup_.text(pool_.node(a).ref);
+          out_ += "\\sqrt{";
           for (size_t i = 0; i < t.components.size(); ++i) {
             const std::string& c = t.components[i];
-            s += (i ? " + " : "") + (c[0] == '-' ? "(" + c + ")" : c) + "^{2}";
+            if (i > 0) out_ += " + ";
+            if (c[0] == '-') {
+              out_ += '(';
+              out_ += c;
+              out_ += ')';
+            } else {
+              out_ += c;
+            }
+            out_ += "^{2}";
           }
-          return {"\\sqrt{" + s + "}", kAtom};
+          out_ += '}';
+          return {kAtom};
         }
-        return {"\\left|" + render(a).text + "\\right|", kAtom};
+        out_ += "\\left|";
+        render(a);
+        out_ += "\\right|";
+        return {kAtom};
       }
     }
     throw std::logic_error("unknown expression operator");
   }
 
-  // The terms of a sum as printed, each after the first with its sign: "a", " + b", " - c".
-  // Terms a clamp zeroes are left out (a sum left with none prints 0). Anything else is
-  // one term.
-  std::vector<std::string> terms(ExprId e) const {
+  // The top-level terms of e, and where each starts. A sum that a clamp leaves with one
+  // term is that term.
+  std::vector<size_t> terms(ExprId e) {
+    while (pool_.node(e).op == Op::AsColour) e = arg(e, 0);
     const Node& n = pool_.node(e);
-    if (n.op == Op::AsColour) return terms(arg(e, 0));
-    if (n.op != Op::Add && n.op != Op::Sub) return {render(e).text};
-    std::vector<std::string> out;
-    for (size_t i = 0; i < n.count; ++i) {
-      const ExprId a = arg(e, i);
-      if (n.op == Op::Add && zeroed(a)) continue;
-      const Piece p = render(a);
-      if (out.empty()) {
-        // Each vector in a sum of vectors is bracketed, the first too, so the terms line up.
-        out.push_back(p.vector ? paren(p, kDotLike) : p.text);
-      } else {
-        // A vector or a negative number after + or − is bracketed, so each term stays visible.
-        out.push_back((n.op == Op::Add ? " + " : " - ") + paren(p, kDotLike));
-      }
+    std::vector<size_t> starts;
+    if (n.op == Op::Sub || (n.op == Op::Add && kept(e) != 1)) {
+      sum(e, &starts);
+    } else {
+      starts.push_back(out_.size());
+      render(e);
     }
-    if (out.empty()) out.push_back("0");
-    return out;
+    return starts;
   }
 
  private:
   ExprId arg(ExprId e, size_t i) const { return pool_.arg(e, i); }
-  bool zeroed(ExprId e) const { return clamped_to_zero(pool_, e, lookup_.value); }
+
+  // Writes e, in brackets where it binds less tightly than at_least.
+  Shape bracketed(ExprId e, Binding at_least) {
+    const size_t start = out_.size();
+    const Shape s = render(e);
+    if (s.binding < at_least) {
+      out_.insert(start, 1, '(');
+      out_ += ')';
+    }
+    return s;
+  }
+
+  // The terms of a sum, each after the first with its sign: "a", " + b", " - c", and where
+  // each starts (when starts is given). Terms a clamp zeroes are left out (a sum left with
+  // none prints 0).
+  void sum(ExprId e, std::vector<size_t>* starts) {
+    const Node& n = pool_.node(e);
+    bool first = true;
+    for (size_t i = 0; i < n.count; ++i) {
+      const ExprId a = arg(e, i);
+      if (n.op == Op::Add && zeroed(a)) continue;
+      if (starts) starts->push_back(out_.size());
+      if (first) {
+        // Each vector in a sum of vectors is bracketed, the first too, so the terms line up.
+        const size_t start = out_.size();
+        const Shape s = render(a);
+        if (s.vector && s.binding < kDotLike) {
+          out_.insert(start, 1, '(');
+          out_ += ')';
+        }
+        first = false;
+      } else {
+        // A vector or a negative number after + or − is bracketed, so each term stays visible.
+        out_ += n.op == Op::Add ? " + " : " - ";
+        bracketed(a, kDotLike);
+      }
+    }
+    if (first) {
+      if (starts) starts->push_back(out_.size());
+      out_ += '0';
+    }
+  }
+
+  bool zeroed(ExprId e) const {
+    return clamped_to_zero(pool_, e, [this](QuantityId q) -> const Value& { return lookup_.value(q); });
+  }
   size_t kept(ExprId e) const {
     size_t k = 0;
     for (size_t i = 0; i < pool_.node(e).count; ++i) k += !zeroed(arg(e, i));
@@ -178,6 +241,7 @@ class Renderer {
   const ExprPool& pool_;
   const RenderLookup& lookup_;
   bool substituted_;
+  std::string& out_;
 };
 
 }  // namespace
@@ -188,16 +252,17 @@ std::vector<QuantityId> references(const ExprPool& pool, ExprId e) {
   return out;
 }
 
-std::string render_symbolic(const ExprPool& pool, ExprId e, const RenderLookup& lookup) {
-  return Renderer(pool, lookup, false).render(e).text;
+void render_symbolic(const ExprPool& pool, ExprId e, const RenderLookup& lookup, std::string& out) {
+  Renderer(pool, lookup, false, out).render(e);
 }
 
-std::string render_substituted(const ExprPool& pool, ExprId e, const RenderLookup& lookup) {
-  return Renderer(pool, lookup, true).render(e).text;
+void render_substituted(const ExprPool& pool, ExprId e, const RenderLookup& lookup, std::string& out) {
+  Renderer(pool, lookup, true, out).render(e);
 }
 
-std::vector<std::string> render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted) {
-  return Renderer(pool, lookup, substituted).terms(e);
+std::vector<size_t> render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted,
+                                 std::string& out) {
+  return Renderer(pool, lookup, substituted, out).terms(e);
 }
 
 }  // namespace shadestep

@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -118,20 +117,26 @@ struct RefText {
   std::vector<std::string> components;  // a vector's three components, for |v| written out
 };
 
-// What printing a formula needs to know of its quantities.
-struct RenderLookup {
-  std::function<RefText(QuantityId)> text;
-  std::function<Value(QuantityId)> value;  // the carried value, to see which clamps act
+// What printing a formula needs to know of its quantities, by reference: a derivation
+// answers from the text it made once per quantity, with no copy and no std::function per call.
+class RenderLookup {
+ public:
+  virtual ~RenderLookup() = default;
+  virtual const RefText& text(QuantityId q) const = 0;
+  virtual const Value& value(QuantityId q) const = 0;  // the carried value, to see which clamps act
 };
 
+// Each appends to out, which the caller owns and can reuse: no string is made per node.
 // The formula in symbols: "I_a k_a + \\frac{I_l}{d + K}\\left[…\\right]".
-std::string render_symbolic(const ExprPool& pool, ExprId e, const RenderLookup& lookup);
+void render_symbolic(const ExprPool& pool, ExprId e, const RenderLookup& lookup, std::string& out);
 // The same formula with every quantity replaced by its number.
-std::string render_substituted(const ExprPool& pool, ExprId e, const RenderLookup& lookup);
-// The top-level terms of either form, each after the first with its sign (" + b", " - c"),
-// so that a line too wide for the page can be broken before a sign; joined, they are the
-// whole form. A formula that is not a sum is one term.
-std::vector<std::string> render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted);
+void render_substituted(const ExprPool& pool, ExprId e, const RenderLookup& lookup, std::string& out);
+// Either form, as those write it, and where in out each of its top-level terms starts, so
+// that a line too wide for the page can be broken before a sign: every term after the first
+// starts with its sign (" + b", " - c"). A formula that is not a sum is one term, and so is
+// a sum that its clamps leave with one term.
+std::vector<size_t> render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted,
+                                 std::string& out);
 
 // ---- templates ------------------------------------------------------------------------
 

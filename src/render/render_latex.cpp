@@ -22,23 +22,23 @@ constexpr double kLineWidth = 340;
 constexpr double kEquals = 15;  // " = " in points
 
 // The brace group starting at s[i] ('{'), without its braces; i moves past it.
-std::string group(const std::string& s, size_t& i) {
-  if (i >= s.size()) return "";
-  if (s[i] != '{') return std::string(1, s[i++]);
+std::string_view group(std::string_view s, size_t& i) {
+  if (i >= s.size()) return {};
+  if (s[i] != '{') return s.substr(i++, 1);
   int depth = 0;
   const size_t start = i + 1;
   for (; i < s.size(); ++i) {
     if (s[i] == '{') ++depth;
     else if (s[i] == '}' && --depth == 0) break;
   }
-  const std::string inner = s.substr(start, i - start);
+  const std::string_view inner = s.substr(start, i - start);
   ++i;
   return inner;
 }
 
 }  // namespace
 
-double latex_math_width(const std::string& s) {
+double latex_math_width(std::string_view s) {
   double w = 0;
   size_t i = 0;
   while (i < s.size()) {
@@ -46,13 +46,13 @@ double latex_math_width(const std::string& s) {
     if (c == '\\') {
       size_t j = i + 1;
       while (j < s.size() && std::isalpha(static_cast<unsigned char>(s[j]))) ++j;
-      const std::string name = s.substr(i + 1, j - i - 1);
+      const std::string_view name = s.substr(i + 1, j - i - 1);
       i = j;
       if (name.empty()) {  // \, \{ \\ and the like
         w += 4;
         ++i;
       } else if (name == "frac") {
-        const std::string num = group(s, i), den = group(s, i);
+        const std::string_view num = group(s, i), den = group(s, i);
         w += std::max(latex_math_width(num), latex_math_width(den)) + 4;
       } else if (name == "sqrt") {
         w += 10 + latex_math_width(group(s, i));
@@ -84,41 +84,51 @@ double latex_math_width(const std::string& s) {
 std::string latex_equation(const Derivation& d, const Step& s) { return latex_equation(equation_forms(d, s)); }
 
 std::string latex_equation(const EquationForms& forms) {
-  const std::vector<std::string> parts = equation_parts(forms);
+  const std::vector<std::string_view> parts = equation_parts(forms);
   double total = 0;
   for (const auto& p : parts) total += latex_math_width(p) + kEquals;
+  std::string out;
   if (total - kEquals <= kLineWidth) {
-    std::string line;
-    for (const auto& p : parts) line += (line.empty() ? "" : " = ") + p;
-    return "\\[\n" + line + "\n\\]";
+    out += "\\[\n";
+    for (size_t k = 0; k < parts.size(); ++k) {
+      if (k > 0) out += " = ";
+      out += parts[k];
+    }
+    out += "\n\\]";
+    return out;
   }
 
   const double indent = latex_math_width(parts[0]) + kEquals;  // where the right-hand sides start
-  std::string out = "\\begin{align*}\n" + parts[0];
+  out += "\\begin{align*}\n";
+  out += parts[0];
   for (size_t k = 1; k < parts.size(); ++k) {
     out += k == 1 ? " &= " : " \\\\\n  &= ";
-    const std::vector<std::string>* terms = parts[k] == forms.substituted ? &forms.substituted_terms
-                                            : parts[k] == forms.symbolic  ? &forms.symbolic_terms
-                                                                          : nullptr;
-    if (!terms || indent + latex_math_width(parts[k]) <= kLineWidth) {
+    const std::vector<size_t>* starts = parts[k] == forms.substituted ? &forms.substituted_terms
+                                        : parts[k] == forms.symbolic  ? &forms.symbolic_terms
+                                                                      : nullptr;
+    if (!starts || indent + latex_math_width(parts[k]) <= kLineWidth) {
       out += parts[k];
       continue;
     }
     // Too wide: as many terms to a line as fit, later lines indented and starting with
     // their sign ({} makes it a binary sign, not a unary one).
     double line = indent;
-    for (size_t t = 0; t < terms->size(); ++t) {
-      const double w = latex_math_width((*terms)[t]);
+    for (size_t t = 0; t < starts->size(); ++t) {
+      const size_t from = (*starts)[t], to = t + 1 < starts->size() ? (*starts)[t + 1] : parts[k].size();
+      const std::string_view term = parts[k].substr(from, to - from);
+      const double w = latex_math_width(term);
       if (t > 0 && line + w > kLineWidth) {
-        out += " \\\\\n  &\\quad {}" + (*terms)[t].substr(1);  // " + x" → "{}+ x"
+        out += " \\\\\n  &\\quad {}";
+        out += term.substr(1);  // " + x" → "{}+ x"
         line = indent + 18 + w;
       } else {
-        out += (*terms)[t];
+        out += term;
         line += w;
       }
     }
   }
-  return out + "\n\\end{align*}";
+  out += "\n\\end{align*}";
+  return out;
 }
 
 std::string latex_pictures(const Pictures& pics, const std::vector<std::string>& paths, int decimals) {

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "derive/derivation.h"
@@ -23,7 +24,7 @@ std::string latex_equation(const EquationForms& forms);
 
 // Rough width in points of math set in display style at 11 pt, enough to decide where to
 // break (commands such as \hat count nothing, \frac the wider of its two parts).
-double latex_math_width(const std::string& math);
+double latex_math_width(std::string_view math);
 
 // How LaTeX writes text, inline math and equations: for document_data.
 TextFormat latex_format();
