@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <string>
+#include <string_view>
+
 #include "derive/derivation.h"
 #include "math/expr.h"
 #include "text/latex.h"
@@ -11,16 +14,49 @@ using namespace shadestep;
 namespace {
 
 // A step's forms as the given strings, as rendering its tree would give them.
-EquationForms step(const std::string& symbol, std::vector<std::string> symbolic_terms,
-                   std::vector<std::string> substituted_terms, const std::string& result) {
+EquationForms step(const std::string& symbol, const std::vector<std::string>& symbolic_terms,
+                   const std::vector<std::string>& substituted_terms, const std::string& result) {
   EquationForms s;
   s.symbol = symbol;
-  for (const auto& t : symbolic_terms) s.symbolic += t;
-  for (const auto& t : substituted_terms) s.substituted += t;
-  s.symbolic_terms = std::move(symbolic_terms);
-  s.substituted_terms = std::move(substituted_terms);
+  for (const auto& t : symbolic_terms) {
+    s.symbolic_terms.push_back(s.symbolic.size());
+    s.symbolic += t;
+  }
+  for (const auto& t : substituted_terms) {
+    s.substituted_terms.push_back(s.substituted.size());
+    s.substituted += t;
+  }
   s.result = result;
   return s;
+}
+
+// Quantities 0, 1, 2 are a, b, c; b is the negative number −2, the others 3.
+class AbcLookup final : public RenderLookup {
+ public:
+  AbcLookup() {
+    for (QuantityId q = 0; q < 3; ++q) {
+      texts_[q] = RefText{std::string(1, static_cast<char>('a' + q)), false, q == 1 ? "-2" : "3", false, q == 1, {}};
+      values_[q] = Value::number(q == 1 ? -2 : 3);
+    }
+  }
+  const RefText& text(QuantityId q) const override { return texts_[q]; }
+  const Value& value(QuantityId q) const override { return values_[q]; }
+
+ private:
+  RefText texts_[3];
+  Value values_[3];
+};
+
+// A form and its top-level terms, cut where render_terms says each starts.
+std::vector<std::string> terms(const ExprPool& p, ExprId e, bool substituted, const std::string& before = "") {
+  std::string out = before;
+  const std::vector<size_t> starts = render_terms(p, e, AbcLookup(), substituted, out);
+  std::vector<std::string> cut;
+  for (size_t t = 0; t < starts.size(); ++t) {
+    cut.push_back(out.substr(starts[t], (t + 1 < starts.size() ? starts[t + 1] : out.size()) - starts[t]));
+  }
+  if (!starts.empty()) CHECK(out.substr(0, starts[0]) == before);
+  return cut;
 }
 
 }  // namespace
@@ -55,6 +91,60 @@ TEST_CASE("A Markdown line is cut between characters, never inside one", "[latex
 TEST_CASE("Symbols of the program's own sentences become text commands", "[latex]") {
   CHECK(latex_escape_text("1 \u2212 u, N\u00b7L, \u00b12") == "1 \\textminus{} u, N\\textperiodcentered{}L, \\textpm{}2");
   CHECK(latex_escape_text("caf\u00e9") == "caf\u00e9");  // Latin letters go to pdflatex as they are
+}
+
+TEST_CASE("Every byte is escaped as the rules say, alone and between plain text", "[latex]") {
+  // The rules, byte by byte, written out here rather than looked up in a table.
+  const auto markdown = [](unsigned char c) -> std::string {
+    if (c == static_cast<unsigned char>(list_break()[0])) return "";
+    if (std::string_view("\\`*_[]<>$|#~&").find(static_cast<char>(c)) != std::string_view::npos) return "\\" + std::string(1, static_cast<char>(c));
+    return std::string(1, static_cast<char>(c));
+  };
+  const auto latex = [](unsigned char c) -> std::string {
+    if (c == static_cast<unsigned char>(list_break()[0])) return "\\hspace{0pt plus 1fil}\\penalty0\\hspace{0pt plus -1fil}";
+    if (c < 0x20 && c != '\n' && c != '\t') return "";
+    switch (c) {
+      case '#': return "\\#";
+      case '$': return "\\$";
+      case '%': return "\\%";
+      case '&': return "\\&";
+      case '_': return "\\_";
+      case '{': return "\\{";
+      case '}': return "\\}";
+      case '~': return "\\textasciitilde{}";
+      case '^': return "\\textasciicircum{}";
+      case '\\': return "\\textbackslash{}";
+      case '<': return "\\textless{}";
+      case '>': return "\\textgreater{}";
+      case '|': return "\\textbar{}";
+      default: return std::string(1, static_cast<char>(c));  // a lone byte beyond ASCII too: no symbol is one byte
+    }
+  };
+  std::string all, all_markdown, all_latex;
+  for (int b = 0; b < 256; ++b) {
+    const auto c = static_cast<unsigned char>(b);
+    const std::string one(1, static_cast<char>(c));
+    INFO("byte " << b);
+    CHECK(markdown_escape(one) == markdown(c));
+    CHECK(latex_escape_text(one) == latex(c));
+    CHECK(markdown_escape("ab" + one + "cd") == "ab" + markdown(c) + "cd");
+    CHECK(latex_escape_text("ab" + one + "cd") == "ab" + latex(c) + "cd");
+    if (b >= 0x80) continue;  // bytes beyond ASCII side by side could make a symbol
+    all += one;
+    all_markdown += markdown(c);
+    all_latex += latex(c);
+  }
+  CHECK(markdown_escape(all) == all_markdown);
+  CHECK(latex_escape_text(all) == all_latex);
+}
+
+TEST_CASE("A symbol is replaced only when all of its bytes are there", "[latex]") {
+  CHECK(latex_escape_text("\u2212\u2212") == "\\textminus{}\\textminus{}");
+  CHECK(latex_escape_text("a\u2014") == "a---");
+  CHECK(latex_escape_text("\u00d7b") == "\\texttimes{}b");
+  CHECK(latex_escape_text("a\xE2\x88") == "a\xE2\x88");  // the first two bytes of −, cut off
+  CHECK(latex_escape_text("\xE2" "b") == "\xE2" "b");
+  CHECK(latex_escape_text("\u00e9\u00d7") == "\u00e9\\texttimes{}");  // é and × share their first byte
 }
 
 TEST_CASE("Names in math are single letters, upright words, or escaped text", "[latex]") {
@@ -92,17 +182,26 @@ TEST_CASE("Math width counts a fraction as the wider of its parts and commands a
 }
 
 TEST_CASE("Sums render as their top-level terms, each after the first with its sign", "[latex][expr]") {
-  // Quantities 0, 1, 2 are a, b, c; b is the negative number −2, the others 3.
-  const RenderLookup lookup{[](QuantityId q) {
-                              const std::string name(1, static_cast<char>('a' + q));
-                              return RefText{name, false, q == 1 ? "-2" : "3", false, q == 1, {}};
-                            },
-                            [](QuantityId q) { return Value::number(q == 1 ? -2 : 3); }};
   ExprPool p;
   const ExprId e = p.add({p.ref(0), p.mul({p.ref(1), p.ref(2)}), p.ref(1)});
-  CHECK(render_terms(p, e, lookup, false) == std::vector<std::string>{"a", " + b c", " + b"});
-  CHECK(render_terms(p, e, lookup, true) == std::vector<std::string>{"3", " + (-2) \\times 3", " + (-2)"});
-  CHECK(render_substituted(p, e, lookup) == "3 + (-2) \\times 3 + (-2)");
-  CHECK(render_terms(p, p.sub(p.ref(0), p.ref(2)), lookup, false) == std::vector<std::string>{"a", " - c"});
-  CHECK(render_terms(p, p.mul({p.ref(0), p.ref(2)}), lookup, false) == std::vector<std::string>{"a c"});
+  CHECK(terms(p, e, false) == std::vector<std::string>{"a", " + b c", " + b"});
+  CHECK(terms(p, e, true) == std::vector<std::string>{"3", " + (-2) \\times 3", " + (-2)"});
+  std::string substituted = "x = ";  // appended to what the buffer holds
+  render_substituted(p, e, AbcLookup(), substituted);
+  CHECK(substituted == "x = 3 + (-2) \\times 3 + (-2)");
+  CHECK(terms(p, p.sub(p.ref(0), p.ref(2)), false) == std::vector<std::string>{"a", " - c"});
+  CHECK(terms(p, p.mul({p.ref(0), p.ref(2)}), false) == std::vector<std::string>{"a c"});
+  // The offsets are into the whole buffer, after whatever it held.
+  CHECK(terms(p, e, false, "I = ") == std::vector<std::string>{"a", " + b c", " + b"});
+}
+
+TEST_CASE("A bracket put in before a piece keeps the terms' offsets", "[latex][expr]") {
+  // (a + b) b − b^c, b being −2: the sum and the negative numbers are bracketed once written.
+  ExprPool p;
+  const ExprId e = p.sub(p.mul({p.add({p.ref(0), p.ref(1)}), p.ref(1)}), p.pow(p.ref(1), p.ref(2)));
+  CHECK(terms(p, e, false) == std::vector<std::string>{"(a + b) b", " - b^{c}"});
+  CHECK(terms(p, e, true) == std::vector<std::string>{"(3 + (-2)) \\times (-2)", " - (-2)^{3}"});
+  std::string symbolic;
+  render_symbolic(p, e, AbcLookup(), symbolic);
+  CHECK(symbolic == "(a + b) b - b^{c}");
 }
