@@ -3,7 +3,10 @@
 //     one wrong in its own way, so that every verdict needs its ranges, follow-through and
 //     every named mistake;
 //   - a gradebook of 10,000 varied submissions (bench/make_class.py), parsed from memory,
-//     marked, and written as the CSV.
+//     marked, and written as the CSV;
+//   - the floor: nlohmann::json::parse alone (the JSON library every input is read with) of
+//     one typical submission's text and of the class's 10,000, against shadestep's reading of
+//     the same text (parse, checks and the answers by step) and its marking of it.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -64,6 +67,54 @@ std::vector<std::pair<std::string, std::string>> the_class() {
   }
   return out;
 }
+
+// A typical submission: the first of the class that hands in every step of the key.
+const std::pair<std::string, std::string>& typical(const Marker& m) {
+  static const auto found = [&m] {
+    for (const auto& file : the_class()) {
+      if (nlohmann::json::parse(file.second)["answers"].size() == m.key().steps().size()) return file;
+    }
+    std::abort();
+  }();
+  return found;
+}
+
+void BM_ParseFloor(benchmark::State& state) {
+  const Marker m(load_problem(kRogers));
+  const std::string& text = typical(m).second;
+  for (auto _ : state) benchmark::DoNotOptimize(nlohmann::json::parse(text));
+  state.SetItemsProcessed(state.iterations());
+  state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(text.size()));
+}
+BENCHMARK(BM_ParseFloor);
+
+void BM_ReadSubmission(benchmark::State& state) {
+  const Marker m(load_problem(kRogers));
+  const auto& [file, text] = typical(m);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(parse_submission(parse_json_text(text, file), file, m.key(), m.problem().point.name));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ReadSubmission);
+
+void BM_MarkTypical(benchmark::State& state) {
+  const Marker m(load_problem(kRogers));
+  const auto& [file, text] = typical(m);
+  const Submission s = parse_submission(parse_json_text(text, file), file, m.key(), m.problem().point.name);
+  for (auto _ : state) benchmark::DoNotOptimize(m.mark(s));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_MarkTypical);
+
+void BM_ParseFloorClass10000(benchmark::State& state) {
+  const auto files = the_class();
+  for (auto _ : state) {
+    for (const auto& file : files) benchmark::DoNotOptimize(nlohmann::json::parse(file.second));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(files.size()));
+}
+BENCHMARK(BM_ParseFloorClass10000)->Unit(benchmark::kMillisecond);
 
 void BM_Gradebook10000(benchmark::State& state) {
   const auto files = the_class();
