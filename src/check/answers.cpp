@@ -12,6 +12,30 @@
 namespace shadestep {
 
 
+namespace {
+
+// A student's answer as its step's kind of value: straight from the JSON when it is plainly
+// right, else through a JsonReader at its pointer, which says what is wrong.
+Value answer_value(ValueKind kind, const nlohmann::json& value, const JsonReader& answers, const std::string& key) {
+  if (kind == ValueKind::Number) {
+    const auto v = plain_number(value);
+    return Value::number(v ? *v : answers.at(key).number());
+  }
+  Vec3 v;
+  const bool plain = value.is_array() && value.size() == 3 && [&] {
+    for (int i = 0; i < 3; ++i) {
+      const auto x = plain_number(value[static_cast<size_t>(i)]);
+      if (!x) return false;
+      v[i] = *x;
+    }
+    return true;
+  }();
+  if (!plain) v = answers.at(key).vec3();
+  return kind == ValueKind::Vector ? Value::vector(v) : Value::colour(v);
+}
+
+}  // namespace
+
 Submission parse_submission(const nlohmann::json& document, const std::string& file, const Derivation& d,
                             const std::string& point_name) {
   const JsonReader root(document, file);
@@ -25,31 +49,29 @@ Submission parse_submission(const nlohmann::json& document, const std::string& f
     answers.fail(fmt::format("{} answers; at most {} are read, and this derivation has {} steps",
                              answers.value().size(), kMaxAnswers, d.steps().size()));
   }
-  std::vector<std::pair<size_t, std::pair<std::string, Value>>> known;  // step index, answer
-  std::vector<std::string> keys_of;                                      // the key each id came from
+  std::vector<std::pair<size_t, Value>> known;  // step index, answer
+  known.reserve(answers.value().size());
+  std::vector<const std::string*> key_of(d.steps().size(), nullptr);  // by step index: the key it came from
   for (const auto& [key, value] : answers.value().items()) {
-    const JsonReader r = answers.at(key);
-    const std::string id = resolve_step_id(key, d, point_name);
-    if (id.empty()) {
-      s.unknown.emplace_back(key, value);
-      continue;
-    }
-    const Step* step = d.find_step(id);
-    for (size_t i = 0; i < known.size(); ++i) {
-      if (known[i].second.first == id) {
-        r.fail(fmt::format("{} and {} are the same step; give it once", quote(keys_of[i]), quote(key)));
+    const Step* step = d.find_step(key);
+    if (!step) {  // an alias ("gouraud"), or no step at all
+      const std::string id = resolve_step_id(key, d, point_name);
+      if (id.empty()) {
+        s.unknown.emplace_back(key, value);
+        continue;
       }
+      step = d.find_step(id);
     }
-    const ValueKind kind = d.value(*step).kind;
-    const Value answer = kind == ValueKind::Number ? Value::number(r.number())
-                         : kind == ValueKind::Vector ? Value::vector(r.vec3())
-                                                     : Value::colour(r.vec3());
     const size_t index = d.index(*step);
-    known.push_back({index, {id, answer}});
-    keys_of.push_back(key);
+    if (key_of[index]) {
+      answers.at(key).fail(fmt::format("{} and {} are the same step; give it once", quote(*key_of[index]), quote(key)));
+    }
+    key_of[index] = &key;
+    known.emplace_back(index, answer_value(d.value(*step).kind, value, answers, key));
   }
   std::sort(known.begin(), known.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (auto& k : known) s.answers.push_back(std::move(k.second));
+  s.answers.reserve(known.size());
+  for (auto& [index, answer] : known) s.answers.emplace_back(d.name(d.steps()[index]), std::move(answer));
   return s;
 }
 

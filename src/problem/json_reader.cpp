@@ -5,10 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <iterator>
-#include <set>
+#include <memory>
 
 #include "problem/error.h"
 #include "problem/suggest.h"
@@ -50,13 +49,87 @@ struct DuplicateKey {
   std::string pointer, key;
 };
 
-// Where the parser is, for naming a repeated key: each open object with its keys so far,
-// each open array with the index of the element being read.
-struct OpenValue {
-  bool object;
-  std::set<std::string> keys;
-  std::string key;
-  size_t index = 0;
+// nlohmann's own DOM builder, as a SAX handler that also refuses a key given twice in one
+// object (otherwise the last one silently wins) and nesting deeper than kMaxJsonDepth (the
+// parser itself is not recursive, but no later walk may be driven into deep recursion by a
+// hostile file), as it goes: with no callback per event and no set of keys per object.
+class DomBuilder {
+ public:
+  explicit DomBuilder(json& root) : root_(root) {}
+
+  bool null() { return put(nullptr); }
+  bool boolean(bool v) { return put(v); }
+  bool number_integer(json::number_integer_t v) { return put(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return put(v); }
+  bool number_float(json::number_float_t v, const json::string_t&) { return put(v); }
+  bool string(json::string_t& v) { return put(std::move(v)); }
+  bool binary(json::binary_t& v) {  // never from JSON text
+    json b(json::value_t::binary);
+    b.get_binary() = std::move(v);
+    return put(std::move(b));
+  }
+  bool start_object(std::size_t) { return open(json::object()); }
+  bool start_array(std::size_t) { return open(json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(json::string_t& k) {
+    Open& o = open_.back();
+    const auto [it, added] = o.value->get_ref<json::object_t&>().try_emplace(std::move(k), nullptr);
+    o.key = &it->first;
+    if (!added) throw DuplicateKey{pointer(), it->first};
+    o.member = &it->second;
+    return true;
+  }
+  template <class Exception>
+  bool parse_error(std::size_t, const std::string&, const Exception& e) {
+    throw e;
+  }
+
+ private:
+  // An open object or array; of an object, the member being read and its key.
+  struct Open {
+    json* value;
+    const std::string* key = nullptr;
+    json* member = nullptr;
+  };
+
+  // Puts v where the next value goes (the root, the end of the open array, or the open
+  // object's member), and says where that is.
+  json* place(json&& v) {
+    if (open_.empty()) return &(root_ = std::move(v));
+    Open& o = open_.back();
+    if (o.value->is_array()) {
+      auto& array = o.value->get_ref<json::array_t&>();
+      array.push_back(std::move(v));
+      return &array.back();
+    }
+    return &(*o.member = std::move(v));
+  }
+  bool put(json&& v) {
+    place(std::move(v));
+    return true;
+  }
+  bool open(json&& container) {
+    if (open_.size() >= static_cast<size_t>(kMaxJsonDepth)) throw TooDeep{};
+    open_.push_back({place(std::move(container))});
+    return true;
+  }
+  bool close() {
+    open_.pop_back();
+    return true;
+  }
+  // The JSON pointer of the member being read: each open object's key, each open array's
+  // element (its last, the one open inside it).
+  std::string pointer() const {
+    std::string out;
+    for (const Open& o : open_) {
+      out += "/" + (o.value->is_array() ? std::to_string(o.value->size() - 1) : pointer_token(*o.key));
+    }
+    return out;
+  }
+
+  json& root_;
+  std::vector<Open> open_;
 };
 
 }  // namespace
@@ -65,40 +138,11 @@ json parse_json_text(const std::string& text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(file, "", "the file is empty; expected a JSON object");
   }
-  // The parser itself is not recursive, but bound the depth so that no later walk can be
-  // driven into deep recursion by a hostile file.
-  // A key given twice in one object is refused: otherwise the last one silently wins.
-  std::vector<OpenValue> open;
-  json::parser_callback_t limit = [&open](int depth, json::parse_event_t event, json& parsed) {
-    using E = json::parse_event_t;
-    if (depth >= kMaxJsonDepth && (event == E::object_start || event == E::array_start)) throw TooDeep{};
-    auto element_done = [&open] {
-      if (!open.empty() && !open.back().object) ++open.back().index;
-    };
-    switch (event) {
-      case E::object_start: open.push_back({true, {}, "", 0}); break;
-      case E::array_start: open.push_back({false, {}, "", 0}); break;
-      case E::key: {
-        OpenValue& o = open.back();
-        o.key = parsed.get<std::string>();
-        if (!o.keys.insert(o.key).second) {
-          std::string pointer;
-          for (const auto& v : open) pointer += "/" + (v.object ? pointer_token(v.key) : std::to_string(v.index));
-          throw DuplicateKey{pointer, o.key};
-        }
-        break;
-      }
-      case E::object_end:
-      case E::array_end:
-        open.pop_back();
-        element_done();
-        break;
-      case E::value: element_done(); break;
-    }
-    return true;
-  };
   try {
-    return json::parse(text, limit);
+    json document;
+    DomBuilder builder(document);
+    json::sax_parse(text, &builder);
+    return document;
   } catch (const DuplicateKey& d) {
     throw InputError(file, d.pointer, fmt::format("the key {} is given twice", quote(d.key)));
   } catch (const TooDeep&) {
@@ -117,25 +161,26 @@ json parse_json_text(const std::string& text, const std::string& file) {
 std::string read_input_file(const std::string& path) {
   const std::string name = path == "-" ? "<stdin>" : path;
   std::string text;
-  auto read_stream = [&](std::istream& in) {
-    char buffer[1 << 16];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-      text.append(buffer, static_cast<size_t>(in.gcount()));
-      if (text.size() > kMaxInputBytes) {
-        throw InputError(name, "", fmt::format("the file is larger than {} MiB, the most shadestep reads", kMaxInputBytes >> 20));
-      }
+  char buffer[1 << 16];
+  // Appends what a read gave, refusing a file that grows past the limit.
+  auto add = [&](size_t count) {
+    text.append(buffer, count);
+    if (text.size() > kMaxInputBytes) {
+      throw InputError(name, "", fmt::format("the file is larger than {} MiB, the most shadestep reads", kMaxInputBytes >> 20));
     }
-    if (in.bad()) throw InputError(name, "", "cannot be read");
   };
   if (path == "-") {
-    read_stream(std::cin);
-  } else {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot open the file");
-    read_stream(in);
+    while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) add(static_cast<size_t>(std::cin.gcount()));
+    if (std::cin.bad()) throw InputError(name, "", "cannot be read");
+    return text;
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a file");
+  // A file through stdio rather than a stream: a class's answer files are many and small.
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!in) throw InputError(path, "", "cannot open the file");
+  while (const size_t count = std::fread(buffer, 1, sizeof buffer, in.get())) add(count);
+  if (std::ferror(in.get())) throw InputError(path, "", "cannot be read");
   return text;
 }
 
@@ -229,7 +274,15 @@ bool JsonReader::holds_number() const {
   return value_->is_number() || (written_ && value_->is_string());
 }
 
+std::optional<double> plain_number(const json& value) {
+  if (!value.is_number()) return std::nullopt;
+  const double v = value.get<double>();
+  if (!std::isfinite(v) || std::fabs(v) > kMaxMagnitude || (v != 0 && std::fabs(v) < kMinMagnitude)) return std::nullopt;
+  return v;
+}
+
 double JsonReader::number() const {
+  if (const auto v = plain_number(*value_)) return *v;
   if (!holds_number()) expected(written_ ? "a number or an expression" : "a number");
   double v = 0;
   if (value_->is_string()) {
@@ -280,12 +333,18 @@ int JsonReader::integer_between(int min, int max) const {
 }
 
 std::vector<double> JsonReader::numbers(size_t count) const {
-  const std::string what = fmt::format("{} numbers", count);
-  if (!value_->is_array() || value_->size() != count) expected(what);
+  const auto what = [count] { return fmt::format("{} numbers", count); };
+  if (!value_->is_array() || value_->size() != count) expected(what());
   std::vector<double> out;
+  out.reserve(count);
   for (size_t i = 0; i < count; ++i) {
-    if (!at(i).holds_number()) expected(what);
-    out.push_back(at(i).number());
+    if (const auto v = plain_number((*value_)[i])) {  // no element's pointer is needed
+      out.push_back(*v);
+      continue;
+    }
+    const JsonReader element = at(i);
+    if (!element.holds_number()) expected(what());
+    out.push_back(element.number());
   }
   return out;
 }

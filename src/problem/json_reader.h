@@ -30,6 +30,11 @@ inline constexpr double kMaxMagnitude = 1e9;
 // full, and 1e-300 would print 300 digits (and, in a denominator, overflow).
 inline constexpr double kMinMagnitude = 1e-9;
 
+// The value of a JSON number as JsonReader::number() takes it without a word: finite,
+// within kMaxMagnitude, and 0 or at least kMinMagnitude in size. Nothing for any other
+// value, of which a JsonReader says what is wrong.
+std::optional<double> plain_number(const json& value);
+
 // A position inside a JSON document: the value, its file and its pointer.
 // Its accessors check types and throw an InputError that says where and what.
 // With a table of written numbers, a number may also be given as a string holding an
