@@ -125,7 +125,8 @@ void BM_Gradebook10000(benchmark::State& state) {
     for (const auto& [file, text] : files) {
       GradebookRow row{file, std::nullopt, ""};
       try {
-        row.report = m.mark(parse_submission(parse_json_text(text, file), file, m.key(), m.problem().point.name));
+        row.report = m.mark(parse_submission(parse_json_text(text, file), file, m.key(), m.problem().point.name),
+                            Detail::Gradebook);
       } catch (const InputError& e) {
         row.error = e.what();
       }

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
+#include <vector>
 
 #include "check/checker.h"
 #include "check/render_check.h"
@@ -433,4 +435,60 @@ TEST_CASE("A student's number that turns a choice of the solver the other way is
   REQUIRE(r.verdicts.size() >= 2);
   CHECK(r.verdicts[1].id == "gouraud.I_A");
   CHECK(r.verdicts[1].status == Status::FollowThrough);
+}
+
+TEST_CASE("A gradebook's marks are a report's, without the words", "[check]") {
+  // Every kind of verdict: right, rounded by hand, follow-through from a wrong I_A, named
+  // mistakes on the key's numbers (flat 8.54: unnormalized-view) and on the student's own
+  // (I_Q 4.82: swapped-weights), a slip nothing explains, a light turned behind A (solved
+  // again), missing, unknown and given-data ids, in black and white and in colour.
+  const Marker rogers_marker(rogers({{"required", {"gouraud.I_Q", "gouraud", "flat", "phong"}},
+                                     {"follow_through_credit", 0.5}}));
+  std::ifstream in(SHADESTEP_SOURCE_DIR "/problems/cyan-lacquer-colour.json");
+  const Marker colour_marker(parse_problem(nlohmann::json::parse(in), "colour.json"));
+  const std::vector<std::pair<const Marker*, std::string>> cases{
+      {&rogers_marker, R"({"answers": {"flat": 3.86, "gouraud.I_A": 4.2, "gouraud": 4.54}})"},
+      {&rogers_marker, R"({"answers": {"gouraud.I_A": 5.00, "gouraud.I_Q": 4.73, "gouraud": 4.63}})"},
+      {&rogers_marker, R"({"answers": {"flat": 8.54, "gouraud.I_A": 5.00, "gouraud.I_Q": 4.82, "phong": 9.9}})"},
+      {&rogers_marker, R"({"answers": {"gouraud.NdotL_A": -0.5, "gouraud.I_A": 0.15, "gouraud.I_Q": 1.7}})"},
+      {&rogers_marker, R"({"student": "s", "answers": {"gouraud.IA": 4.2, "given.ka": 0.15, "phong.N_P": [0, 0, 1]}})"},
+      {&colour_marker, R"({"answers": {"gouraud": [0.1, 0.2, 0.3], "flat": [0.5, 0.5, 0.5], "phong.N_P": [0, 0, 1]}})"},
+  };
+  std::set<Status> seen;
+  int named = 0;
+  for (const auto& [m, answers] : cases) {
+    INFO(answers);
+    const Submission s = parse_submission(nlohmann::json::parse(answers), "answers.json", m->key(), m->problem().point.name);
+    const Report full = m->mark(s), marks = m->mark(s, Detail::Gradebook);
+    CHECK(full.score == marks.score);
+    CHECK(full.max == marks.max);
+    CHECK(full.name() == marks.name());
+    REQUIRE(full.verdicts.size() == marks.verdicts.size());
+    for (size_t i = 0; i < full.verdicts.size(); ++i) {
+      const Verdict &a = full.verdicts[i], &b = marks.verdicts[i];
+      INFO(a.id);
+      CHECK(a.id == b.id);
+      CHECK(a.status == b.status);
+      CHECK(a.given.has_value() == b.given.has_value());
+      if (a.given && b.given) CHECK(same_bits(*a.given, *b.given));
+      CHECK(a.given_raw == b.given_raw);
+      CHECK(a.mistake == b.mistake);
+      CHECK(a.required == b.required);
+      CHECK(a.marks == b.marks);
+      CHECK(a.credit == b.credit);
+      REQUIRE(a.accepted.has_value() == b.accepted.has_value());
+      for (int k = 0; a.accepted && k < a.accepted->size(); ++k) {
+        CHECK((*a.accepted)[k].lo == (*b.accepted)[k].lo);
+        CHECK((*a.accepted)[k].hi == (*b.accepted)[k].hi);
+      }
+      CHECK_FALSE(a.message.empty());  // a report has its words; a gradebook none
+      CHECK(b.message.empty());
+      CHECK(b.used.empty());
+      seen.insert(a.status);
+      named += a.mistake.has_value();
+    }
+    CHECK(gradebook_csv(*m, {{"answers.json", full, ""}}) == gradebook_csv(*m, {{"answers.json", marks, ""}}));
+  }
+  CHECK(seen.size() == 5);  // every status met
+  CHECK(named >= 2);
 }

@@ -379,3 +379,15 @@ TEST_CASE("a key given twice in one object is refused where it stands", "[spec][
   CHECK(error(R"({"a": [[1, 2], {"x": 1}], "b": {"c": {"d": 1, "d": 2}}})") == "t.json: /b/c/d: the key \"d\" is given twice");
   CHECK(error(R"({"a": {"k": 1}, "b": {"k": 1}})").empty());  // the same key in two objects is fine
 }
+
+TEST_CASE("the document read with its keys checked is the JSON library's own", "[spec]") {
+  for (const std::string text : {R"({"a": [1, -2, 3.5, 18446744073709551615, -9223372036854775808, 1e-300], "b": {}})",
+                                 R"([[], [[]], {"x": [null, true, false, "s\u00e9\n"]}, {"": {"": 0}}])",
+                                 R"("text")", "0", " [1, {\"k\": [2, {\"k\": 3}]}, 4] ",
+                                 R"({"z": 1, "a": 2, "m": {"b": [0.1, 0.2, 0.3], "a": -0.0}})"}) {
+    INFO(text);
+    const nlohmann::json read = parse_json_text(text, "t.json"), library = nlohmann::json::parse(text);
+    CHECK(read == library);
+    CHECK(read.dump() == library.dump());  // the same types too: 1 stays an integer, -0.0 a float
+  }
+}

@@ -271,7 +271,8 @@ std::vector<Marker::MistakenValue> Marker::mistaken_values(const std::string& id
 
 Submission Marker::load(const std::string& path) const { return load_submission(path, key_, problem_.point.name); }
 
-Report Marker::mark(const Submission& sub) const {
+Report Marker::mark(const Submission& sub, Detail detail) const {
+  const bool words = detail == Detail::Report;
   Report report;
   report.file = sub.file;
   report.student = sub.student;
@@ -315,7 +316,7 @@ Report Marker::mark(const Submission& sub) const {
     v.accepted = key_ranges_[q];
     if (within(given, *v.accepted)) {
       v.status = Status::Correct;
-      v.message = "Correct.";
+      if (words) v.message = "Correct.";
       report.verdicts.push_back(std::move(v));
       continue;
     }
@@ -326,14 +327,16 @@ Report Marker::mark(const Submission& sub) const {
     }
     const IntervalValue* follows = from_theirs ? range(*from_theirs, id) : nullptr;
     if (follows && within(given, *follows)) {
-      const QuantityId own = *from_theirs->d().find(id);
       v.status = Status::FollowThrough;
-      v.used = worked_from(from_theirs->d(), from_theirs->main.n, own);
-      std::vector<std::string> shown;
-      for (const auto& u : v.used) shown.push_back(equals(key_, u, *answer[*key_.find(u)]));
-      v.message = fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                              key_.display(*v.expected), and_list(shown), v.used.size() == 1 ? "gives" : "give",
-                              equals(key_, id, from_theirs->value(own)));
+      if (words) {
+        const QuantityId own = *from_theirs->d().find(id);
+        v.used = worked_from(from_theirs->d(), from_theirs->main.n, own);
+        std::vector<std::string> shown;
+        for (const auto& u : v.used) shown.push_back(equals(key_, u, *answer[*key_.find(u)]));
+        v.message = fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
+                                key_.display(*v.expected), and_list(shown), v.used.size() == 1 ? "gives" : "give",
+                                equals(key_, id, from_theirs->value(own)));
+      }
       report.verdicts.push_back(std::move(v));
       continue;
     }
@@ -353,9 +356,9 @@ Report Marker::mark(const Submission& sub) const {
       }
     }
     v.status = Status::Incorrect;
-    if (v.mistake) {
+    if (words && v.mistake) {
       v.message = mistake_message(*v.mistake, *best_worked, id);
-    } else {
+    } else if (words) {
       const auto own = from_theirs ? from_theirs->d().find(id) : std::nullopt;
       const bool had_earlier = own && from_theirs->d().step_of(*own) &&
                                !worked_from(from_theirs->d(), from_theirs->main.n, *own).empty();
@@ -372,19 +375,19 @@ Report Marker::mark(const Submission& sub) const {
     v.status = Status::Missing;
     v.expected = key_.quantity(*key_.find(id)).value;
     v.accepted = accepted(id);
-    v.message = "Not handed in.";
+    if (words) v.message = "Not handed in.";
     report.verdicts.push_back(std::move(v));
   }
 
-  const std::vector<std::string> ids = sub.unknown.empty() ? std::vector<std::string>() : step_ids(key_);
+  const std::vector<std::string> ids = sub.unknown.empty() || !words ? std::vector<std::string>() : step_ids(key_);
   for (const auto& [written, value] : sub.unknown) {
     Verdict v;
     v.id = written;
     v.status = Status::UnknownStep;
     v.given_raw = value;
-    if (key_.find(written)) {
+    if (words && key_.find(written)) {
       v.message = fmt::format("{} is data of the problem, not a step; it is not marked.", quote(written));
-    } else {
+    } else if (words) {
       v.message = fmt::format("There is no step {} in this derivation{}; it is not marked.", quote(written),
                               did_you_mean(written, ids));
     }

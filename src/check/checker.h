@@ -36,6 +36,12 @@ CheckingRules read_checking_rules(const Problem& p, const Derivation& key, const
 enum class Status { Correct, FollowThrough, Incorrect, UnknownStep, Missing };
 std::string status_name(Status s);  // "correct", "follow-through", "incorrect", "unknown-step", "missing"
 
+// What a mark is for: a report, which prints each verdict's words (its message, and the
+// answers a follow-through was worked from), or a gradebook, which prints only statuses and
+// scores, so that a verdict's words are not built for it. The verdicts, named mistakes,
+// ranges, marks and credit are the same.
+enum class Detail : unsigned char { Report, Gradebook };
+
 struct Verdict {
   std::string id;                     // the step id (as written, for an unknown step)
   Status status = Status::Incorrect;
@@ -44,8 +50,8 @@ struct Verdict {
   std::optional<Value> expected;      // the key's value, full precision
   std::optional<IntervalValue> accepted;
   std::optional<Mistake> mistake;
-  std::string message;                // rich text (see rich_text.h)
-  std::vector<std::string> used;      // follow-through: the earlier answers it was worked from
+  std::string message;                // rich text (see rich_text.h); empty for Detail::Gradebook
+  std::vector<std::string> used;      // follow-through: the earlier answers it was worked from (Detail::Report)
   bool required = false;
   double marks = 0, credit = 0;
 };
@@ -88,7 +94,7 @@ class Marker {
   const std::vector<IllConditioned>& ill_conditioned() const { return ill_conditioned_; }
 
   Submission load(const std::string& path) const;
-  Report mark(const Submission& submission) const;
+  Report mark(const Submission& submission, Detail detail = Detail::Report) const;
 
   // The wrong value of step `id` that each mistake gives, made on the key's own numbers, the
   // range within which the checker names it, and the message it then gives: for each mistake

@@ -116,7 +116,7 @@ int run_check(const CheckArgs& a, std::ostream& out) {
   bool all_passed = true;
   const std::vector<std::string> files = expand(a.submissions);
   for (const auto& file : files) {
-    rows.push_back(gradebook_row(file, [&] { return marker.mark(marker.load(file)); }, out, all_passed));
+    rows.push_back(gradebook_row(file, [&] { return marker.mark(marker.load(file), Detail::Gradebook); }, out, all_passed));
   }
   std::vector<std::string> inputs = files;
   inputs.push_back(a.problem);

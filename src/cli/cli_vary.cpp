@@ -126,7 +126,7 @@ int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submi
       if (marker.rules().required != columns.rules().required) {
         throw InputError(it->second, "", "its required steps differ from the other variants', so it has no column in the gradebook");
       }
-      return marker.mark(parse_submission(document, file, marker.key(), marker.problem().point.name));
+      return marker.mark(parse_submission(document, file, marker.key(), marker.problem().point.name), Detail::Gradebook);
     }, out, all_passed));
   }
   write_file_atomically(a.gradebook, gradebook_csv(columns, rows), inputs);
