@@ -58,24 +58,24 @@ TEST_CASE("Hostile answer files get one clear line and status 2", "[answers]") {
   CHECK(error_for(std::string(100, '[') + std::string(100, ']')) == "JSON nested deeper than 64 levels\n");
 }
 
-TEST_CASE("More than 10,000 answer ids are refused without marking them", "[answers][limits]") {
+TEST_CASE("More than 100,000 answer ids are refused without marking them", "[answers][limits]") {
   shadestep::testing::TempDir dir;
   auto answers = [](int n) {
     std::string big = R"({"answers": {)";
     for (int i = 0; i < n; ++i) big += (i ? "," : "") + ("\"x" + std::to_string(i) + "\": 1");
     return big + "}}";
   };
-  const std::string file = dir.write("big.json", answers(200000));  // 3.3 MB: under the input limit
+  const std::string file = dir.write("big.json", answers(500000));  // 6.4 MB: under the input limit
   const Run r = check({kRogers, file});
   CHECK(r.status == 2);
-  CHECK(r.err == file + ": /answers: 200000 answers; at most 10000 are read, and this derivation has 39 steps\n");
-  // 10,000 are read: each an unknown step, reported, and the run fails on the missing ones.
-  const Run at_limit = check({kRogers, dir.write("limit.json", answers(10000)), "--format", "json"});
+  CHECK(r.err == file + ": /answers: 500000 answers; at most 100000 are read, and this derivation has 39 steps\n");
+  // 100,000 are read: each an unknown step, reported, and the run fails on the missing ones.
+  const Run at_limit = check({kRogers, dir.write("limit.json", answers(100000)), "--format", "json"});
   CHECK(at_limit.err == "");
   CHECK(at_limit.status == 1);
-  CHECK(nlohmann::json::parse(at_limit.out)["verdicts"].size() == 10000 + 3);
-  CHECK(check({kRogers, dir.write("over.json", answers(10001))}).err ==
-        dir.path.string() + "/over.json: /answers: 10001 answers; at most 10000 are read, and this derivation has 39 steps\n");
+  CHECK(nlohmann::json::parse(at_limit.out)["verdicts"].size() == 100000 + 3);
+  CHECK(check({kRogers, dir.write("over.json", answers(100001))}).err ==
+        dir.path.string() + "/over.json: /answers: 100001 answers; at most 100000 are read, and this derivation has 39 steps\n");
 }
 
 TEST_CASE("Ids that are no step are reported, not counted, and do not fail the run", "[answers]") {

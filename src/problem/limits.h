@@ -20,8 +20,8 @@ inline constexpr size_t kMaxCorners = 64;
 inline constexpr size_t kMaxPoints = 10000;
 
 // The entries of an answer file: a derivation has some hundred steps at most, and every
-// entry, known or not, becomes a line of the report.
-inline constexpr size_t kMaxAnswers = 10000;
+// entry, known or not, becomes a line of the report; 100,000 such lines are a few MB.
+inline constexpr size_t kMaxAnswers = 100000;
 
 // Any single output (a document, a figure, a PDF, a report, a gradebook) unless
 // --max-output raises it.
