@@ -191,8 +191,11 @@ TEST_CASE("Sums render as their top-level terms, each after the first with its s
   CHECK(substituted == "x = 3 + (-2) \\times 3 + (-2)");
   CHECK(terms(p, p.sub(p.ref(0), p.ref(2)), false) == std::vector<std::string>{"a", " - c"});
   CHECK(terms(p, p.mul({p.ref(0), p.ref(2)}), false) == std::vector<std::string>{"a c"});
-  // The offsets are into the whole buffer, after whatever it held.
+  // The offsets are into the whole buffer, after whatever it held (the README's example).
   CHECK(terms(p, e, false, "I = ") == std::vector<std::string>{"a", " + b c", " + b"});
+  std::string out = "I = ";
+  CHECK(render_terms(p, e, AbcLookup(), true, out) == std::vector<size_t>{4, 5, 21});
+  CHECK(out == "I = 3 + (-2) \\times 3 + (-2)");
 }
 
 TEST_CASE("A bracket put in before a piece keeps the terms' offsets", "[latex][expr]") {
