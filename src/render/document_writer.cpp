@@ -33,7 +33,9 @@ class TemplateWriter : public DocumentWriter {
 
   void add(const DocumentProblem& p) override {
     if (index_ == 0) start(p);
-    TemplateData data = document_problem_data(p, index_, count_ > 1, layout_.format);
+    // A single problem's entry was made for the head already (start).
+    TemplateData data = index_ == 0 && single_made_ ? std::move(single_)
+                                                    : document_problem_data(p, index_, count_ > 1, layout_.format);
     ++index_;
     if (layout_.whole) {
       append(*problems_, std::move(data));
@@ -64,8 +66,9 @@ class TemplateWriter : public DocumentWriter {
     }
     // One problem's keys are at the top too: its entry is made here for the head as well.
     if (count_ == 1 && first) {
-      const TemplateData one = document_problem_data(*first, 0, false, layout_.format);
-      for (const auto& t : layout_.head) render(*t, &one);
+      single_ = document_problem_data(*first, 0, false, layout_.format);
+      single_made_ = true;
+      for (const auto& t : layout_.head) render(*t, &single_);
     } else {
       for (const auto& t : layout_.head) render(*t, nullptr);
     }
@@ -81,6 +84,7 @@ class TemplateWriter : public DocumentWriter {
   size_t count_, index_ = 0;
   Sink sink_;
   TemplateData frame_, single_;
+  bool single_made_ = false;  // single_ holds the one problem's entry, made by start()
   TemplateData* problems_ = nullptr;
 };
 
