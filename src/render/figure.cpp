@@ -151,16 +151,7 @@ std::vector<FigureLabel> place_labels(const FigureLayout& f, const std::vector<L
 
 std::string xml_escape(const std::string& s) {
   std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
+  append_xml_escaped(out, s);
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "problem/error.h"
 #include "problem/json_reader.h"
+#include "text/latex.h"
 
 namespace shadestep {
 
@@ -266,16 +267,7 @@ void Template::Impl::render(std::vector<const TemplateData*>& stack, const Sink&
       out += s;
       return;
     }
-    for (char c : s) {
-      switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default: out += c;
-      }
-    }
+    append_xml_escaped(out, s);  // as kainjow's Mustache escapes
   };
   auto shown = [](const TemplateData* v) { return v && !v->is_false() && !(v->is_list() && v->list_value().empty()); };
 

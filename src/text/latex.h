@@ -1,7 +1,8 @@
-// Text from the problem file made safe for LaTeX and for Markdown.
+// Text from the problem file made safe for LaTeX, for Markdown and for XML.
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace shadestep {
 
@@ -18,5 +19,8 @@ std::string markdown_escape(const std::string& text);
 // The same for text that must stay on one line (a heading, a table cell): line breaks
 // become spaces, and text beyond max_length characters is cut, on a character, with an ellipsis.
 std::string markdown_escape_line(const std::string& text, size_t max_length = 200);
+
+// XML (and HTML) text or attribute values: & < > " ' as entities, appended to out.
+void append_xml_escaped(std::string& out, std::string_view text);
 
 }  // namespace shadestep
