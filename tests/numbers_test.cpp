@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -50,6 +51,11 @@ TEST_CASE("round_to is the value of the printed number", "[numbers]") {
   CHECK(round_to(4.525, 2) == 4.53);
   CHECK(round_to(-0.17409, 2) == -0.17);
   CHECK(round_to(0.9374, 0) == 1);
+  // The largest double rounds (to 15 digits) past itself: no double is that number, and the
+  // value stays as it was rather than becoming 0.
+  const double most = std::numeric_limits<double>::max();
+  CHECK(round_to(most, 2) == most);
+  CHECK(round_to(-most, 0) == -most);
 }
 
 // round_to works without a string where it can; whatever the way, it must be exactly the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <system_error>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -177,7 +178,8 @@ double round_to(double x, int decimals) {
   std::string text;
   append_fixed_digits(text, x, decimals);
   double value = 0;
-  std::from_chars(text.data(), text.data() + text.size(), value);
+  // Rounded up past the largest double (only DBL_MAX itself can be): it stays as it was.
+  if (std::from_chars(text.data(), text.data() + text.size(), value).ec != std::errc()) return x;
   return value;
 }
 
