@@ -25,6 +25,13 @@ find_package(CLI11 REQUIRED)
 if(SHADESTEP_STATIC)
   # Debian's libpng-dev and zlib1g-dev ship the static libraries beside the shared ones;
   # libfmt-dev ships no static fmt, so fmt is compiled in from its headers.
+  # A build folder configured before without it keeps the shared libraries in its cache:
+  # they are looked for again.
+  foreach(var PNG_LIBRARY PNG_LIBRARY_RELEASE PNG_LIBRARY_DEBUG ZLIB_LIBRARY ZLIB_LIBRARY_RELEASE ZLIB_LIBRARY_DEBUG)
+    if(DEFINED CACHE{${var}} AND NOT "${${var}}" MATCHES "\\.a$")
+      unset(${var} CACHE)
+    endif()
+  endforeach()
   set(saved_suffixes ${CMAKE_FIND_LIBRARY_SUFFIXES})
   set(CMAKE_FIND_LIBRARY_SUFFIXES .a)
   find_package(PNG REQUIRED)
