@@ -12,12 +12,10 @@ option(SHADESTEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SHADESTEP_FUZZ "Build the libFuzzer targets fuzz/fuzz_problem and fuzz/fuzz_answers (clang)" OFF)
 # One static executable: a process that maps no shared libraries and resolves no symbols at
 # start-up costs half the CPU (README, "Measured"). The sanitizers need the dynamic runtime.
+option(SHADESTEP_STATIC "Link the shadestep executable statically (not with the sanitizers)" ON)
 if(SHADESTEP_SANITIZE OR SHADESTEP_FUZZ)
-  set(static_default OFF)
-else()
-  set(static_default ON)
+  set(SHADESTEP_STATIC OFF CACHE BOOL "Link the shadestep executable statically (not with the sanitizers)" FORCE)
 endif()
-option(SHADESTEP_STATIC "Link the shadestep executable statically" ${static_default})
 
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
