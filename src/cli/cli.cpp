@@ -450,22 +450,23 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   CLI::App app{"shadestep: worked solutions to flat, Gouraud and Phong shading problems", "shadestep"};
   app.set_version_flag("--version", std::string("shadestep ") + SHADESTEP_VERSION);
   app.require_subcommand(1);
-  SolveArgs solve_args;
-  add_solve(app, solve_args);
-  CheckArgs check_args;
-  add_check(app, check_args);
-  VaryArgs vary_args;
-  add_vary(app, vary_args);
-
-  if (!args.empty() && !args[0].empty() && args[0][0] != '-') {
-    std::vector<std::string> commands;
-    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(sub->get_name());
-    if (std::find(commands.begin(), commands.end(), args[0]) == commands.end()) {
-      err << "shadestep: unknown command " << quote(args[0]) << did_you_mean(args[0], commands)
-          << "\nRun 'shadestep --help' for usage.\n";
-      return kExitBadInput;
-    }
+  // A command line that names its command builds only that command's options: CLI11 makes a
+  // dozen allocations for each option, a third of a short run. The others are built for the
+  // help that lists them all.
+  const std::vector<std::string> commands{"solve", "check", "vary"};
+  const bool named = !args.empty() && !args[0].empty() && args[0][0] != '-';
+  if (named && std::find(commands.begin(), commands.end(), args[0]) == commands.end()) {
+    err << "shadestep: unknown command " << quote(args[0]) << did_you_mean(args[0], commands)
+        << "\nRun 'shadestep --help' for usage.\n";
+    return kExitBadInput;
   }
+  auto wanted = [&](const char* command) { return !named || args[0] == command; };
+  SolveArgs solve_args;
+  if (wanted("solve")) add_solve(app, solve_args);
+  CheckArgs check_args;
+  if (wanted("check")) add_check(app, check_args);
+  VaryArgs vary_args;
+  if (wanted("vary")) add_vary(app, vary_args);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   try {
     app.parse(reversed);
@@ -484,11 +485,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return kExitBadInput;
   }
 
-  set_max_output_bytes(app.got_subcommand("solve") ? solve_args.max_output : check_args.max_output);
+  const std::string command = app.get_subcommands().front()->get_name();  // require_subcommand(1)
+  set_max_output_bytes(command == "solve" ? solve_args.max_output : check_args.max_output);
   try {
-    if (app.got_subcommand("solve")) return run_solve(solve_args, out, err);
-    if (app.got_subcommand("check")) return run_check(check_args, out);
-    if (app.got_subcommand("vary")) return run_vary(vary_args, out);
+    if (command == "solve") return run_solve(solve_args, out, err);
+    if (command == "check") return run_check(check_args, out);
+    if (command == "vary") return run_vary(vary_args, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kExitBadInput;
