@@ -1,23 +1,28 @@
 // libFuzzer target: a problem file, as `shadestep solve` and `shadestep check` read it.
 // Parses it, solves it (under options chosen from a hash of the input), and renders every
 // output: Markdown and LaTeX (both parts, each part alone, a fragment, a set of two), the
-// derivation JSON, the figure in SVG and TikZ; then marks the key's own values against it.
+// derivation JSON, the scan-line tables in all three, the figure in SVG and TikZ, the
+// pictures, the Moodle bank; then marks the key's own values against it.
 // Bad input must end in an InputError; see output_checks.h for what else is a finding.
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
 #include "check/checker.h"
+#include "check/moodle_bank.h"
 #include "check/render_check.h"
 #include "derive/solver.h"
 #include "output_checks.h"
 #include "problem/json_reader.h"
 #include "render/figure.h"
+#include "render/picture.h"
 #include "render/render_json.h"
 #include "render/render_latex.h"
 #include "render/render_markdown.h"
+#include "render/scan_table.h"
 
 using namespace shadestep;
 
@@ -30,6 +35,9 @@ SolveOptions options_for(const std::string& text) {
   uint32_t h = 2166136261u;  // FNV-1a
   for (unsigned char c : text) h = (h ^ c) * 16777619u;
   SolveOptions o;
+  // --max-pixels: a larger scan-line table is refused, as the command line refuses one over
+  // its limit, so that every input stays quick.
+  o.max_pixels = 4096;
   if (h % 4 != 0) return o;  // mostly the problem's own conventions
   h /= 4;
   if (h % 12 < 11) o.decimals = static_cast<int>(h % 12);
@@ -38,6 +46,38 @@ SolveOptions options_for(const std::string& text) {
   h /= 3;
   if (h % 3 < 2) o.weights = h % 3 == 0 ? Weights::Linear : Weights::Notes;
   return o;
+}
+
+// Content with the tables' tokens in it, written out with the tables as the command line
+// writes it; size_with_tables must count the same bytes.
+std::string with_tables(const std::string& content, const Derivation& d, TableFormat f) {
+  std::ostringstream out;
+  write_with_tables(out, content, {&d}, f);
+  std::string text = std::move(out).str();
+  if (size_with_tables(content, {&d}, f) != text.size()) fuzz::finding("size_with_tables is not the size written", text);
+  return text;
+}
+
+void render_tables(const fuzz::Checks& checks, const Problem& p, const Derivation& d) {
+  if (!has_scan_tables({&d})) return;
+  const std::vector<DocumentProblem> one{{&p, &d, ""}};
+  checks.output("scan tables markdown", with_tables(render_markdown(one, {}), d, TableFormat::Markdown));
+  checks.output("scan tables latex", with_tables(render_latex(one, {}, false), d, TableFormat::Latex));
+  const std::string json = with_tables(derivation_json(d).dump(2), d, TableFormat::Json);
+  checks.json_output("scan tables json", parse_json_text(json, "tables.json"));
+}
+
+// The pictures, small: every pixel goes through the model, as --pictures draws them.
+void render_pictures(const fuzz::Checks& checks, const Problem& p, const Derivation& d) {
+  const std::optional<PicturePolygon> polygon = picture_polygon(p);
+  if (!polygon) return;
+  PictureOptions o;
+  o.size = 16;
+  const Pictures pictures = draw_pictures(p, d, *polygon, o);
+  for (size_t k = 0; k < pictures.pictures.size(); ++k) {
+    if (picture_png(pictures, k).compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) fuzz::finding("a picture is not a PNG", "");
+  }
+  checks.output("picture_caption", picture_caption(pictures, p.decimals));
 }
 
 void render_all(const fuzz::Checks& checks, const Problem& p, const Derivation& d) {
@@ -114,6 +154,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const Derivation d = solve(p);
     validate_checking(p, d);
     render_all(checks, p, d);
+    render_tables(checks, p, d);
+    render_pictures(checks, p, d);
+    checks.output("moodle_bank", moodle_bank({p}));
     mark_key(checks, p, d);
   } catch (const InputError& e) {
     checks.error(e);
