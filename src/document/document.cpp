@@ -75,10 +75,12 @@ TemplateData document_data(const Problem& p, const Derivation& d, const TextForm
   auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
   TemplateData doc = TemplateData::object();
   put(doc, "title", text(f.text(p.title)));
-  put(doc, "statement", text(p.statement ? f.text(*p.statement) : rich(compose_statement(p))));
+  // The Given sentences, made once: a composed statement begins with them too.
+  const std::vector<std::string> sentences = describe_given(p);
+  put(doc, "statement", text(p.statement ? f.text(*p.statement) : rich(compose_statement(p, sentences))));
   put(doc, "statement_composed", TemplateData{!p.statement.has_value()});
   TemplateData& given = put(doc, "given", TemplateData::list());
-  for (const auto& item : describe_given(p)) append(given, text(rich(item)));
+  for (const auto& item : sentences) append(given, text(rich(item)));
   put(doc, "precision", text(f.text(describe_precision(p))));
 
   TemplateData& given_steps = put(doc, "given_steps", TemplateData::list());

@@ -314,9 +314,9 @@ namespace {
 
 // The question about a single point: its data, the specular convention, and what to
 // calculate; nothing to interpolate.
-std::string compose_point_statement(const Problem& p) {
+std::string compose_point_statement(const Problem& p, const std::vector<std::string>& given) {
   std::string s;
-  for (const auto& sentence : describe_given(p)) s += (s.empty() ? "" : " ") + sentence;
+  for (const auto& sentence : given) s += (s.empty() ? "" : " ") + sentence;
   if (p.specular == Specular::Blinn) {
     s += " Take the specular term by Blinn's halfway vector, " + math("(\\hat{N} \\cdot \\hat{H})^{n}") + " with " +
          math("\\hat{H} = \\frac{\\hat{L} + \\hat{V}}{\\left|\\hat{L} + \\hat{V}\\right|}") + ".";
@@ -333,10 +333,12 @@ std::string compose_point_statement(const Problem& p) {
 
 }  // namespace
 
-std::string compose_statement(const Problem& p) {
-  if (p.single_point()) return compose_point_statement(p);
+std::string compose_statement(const Problem& p) { return compose_statement(p, describe_given(p)); }
+
+std::string compose_statement(const Problem& p, const std::vector<std::string>& given) {
+  if (p.single_point()) return compose_point_statement(p, given);
   std::string s;
-  for (const auto& sentence : describe_given(p)) s += (s.empty() ? "" : " ") + sentence;
+  for (const auto& sentence : given) s += (s.empty() ? "" : " ") + sentence;
   const bool averaged = std::any_of(p.vertices.begin(), p.vertices.end(), [](const Vertex& v) { return !v.normal; });
   if (averaged) {
     s += p.vertex_normals == VertexNormals::Sum

@@ -20,6 +20,8 @@ std::string plane_latex(const Vec3& normal, double d, const std::array<std::stri
 // The question in the notes' voice, for a problem file without a statement: the data of
 // describe_given, the conventions that change the answer, and what to calculate.
 std::string compose_statement(const Problem& p);
+// The same from the sentences describe_given(p) already made, which it then does not make again.
+std::string compose_statement(const Problem& p, const std::vector<std::string>& given);
 
 // How the numbers are rounded and carried, in one sentence.
 std::string describe_precision(const Problem& p);
