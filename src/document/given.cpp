@@ -29,34 +29,50 @@ std::pair<std::string, bool> value_shown(double x, int places) {
   return {format_given(rounded), true};
 }
 
-// The number at pointer as the problem wrote it: the expression typeset, or the decimal.
-std::string written(const Problem& p, const std::string& pointer, double x) {
-  const WrittenNumber* w = p.written_at(pointer);
-  return w ? w->exact.latex : format_given(x);
+// The number the file wrote as a string at pointer/i, if any. Most files write none, and
+// then no pointer is made.
+const WrittenNumber* written_at(const Problem& p, const std::string& pointer, int i) {
+  if (p.written.empty()) return nullptr;
+  return p.written_at(pointer + "/" + std::to_string(i));
 }
 
-// " = 0.5" or " \approx 0.577" after a datum written as an expression (from values), or
-// nothing when it was written with decimals alone.
-std::string value_after(const Problem& p, const std::vector<std::string>& pointers, const std::vector<double>& values,
-                        const std::function<std::string(const std::vector<std::string>&)>& layout) {
-  if (std::none_of(pointers.begin(), pointers.end(), [&](const std::string& at) { return p.has_expression(at); })) return "";
+// The number at pointer (or pointer/i) as the problem wrote it, appended: the expression
+// typeset, or the decimal.
+void append_written(std::string& out, const WrittenNumber* w, double x) {
+  if (w) out += w->exact.latex;
+  else append_given(out, x);
+}
+
+// Whether the number at pointer (count 1), or any of pointer/0 … pointer/count−1, was
+// written as an expression.
+bool any_expression(const Problem& p, const std::string& pointer, int count) {
+  if (p.written.empty()) return false;
+  if (count == 1) return p.has_expression(pointer);
+  for (int i = 0; i < count; ++i) {
+    if (p.has_expression(pointer + "/" + std::to_string(i))) return true;
+  }
+  return false;
+}
+
+// " = 0.5" or " \approx 0.577" after a datum written as an expression (the `count` values
+// at pointer, laid out by layout), appended; nothing when it was written with decimals alone.
+template <class Layout>
+void append_value_after(std::string& out, const Problem& p, const std::string& pointer, const double* values, int count,
+                        Layout layout) {
+  if (!any_expression(p, pointer, count)) return;
   const int places = std::max(p.decimals, kMinValuePlaces);
   bool exact = true;
   std::vector<std::string> shown;
-  for (double x : values) {
-    auto [text, is_exact] = value_shown(x, places);
+  for (int i = 0; i < count; ++i) {
+    auto [text, is_exact] = value_shown(values[i], places);
     shown.push_back(text);
     exact = exact && is_exact;
   }
-  return (exact ? " = " : " \\approx ") + layout(shown);
+  out += exact ? " = " : " \\approx ";
+  out += layout(shown);
 }
 
 std::string tuple(const std::vector<std::string>& c) { return "(" + c[0] + ", " + c[1] + ", " + c[2] + ")"; }
-
-// The pointers of the three components of the vector or colour at pointer.
-std::vector<std::string> components(const std::string& pointer) {
-  return {pointer + "/0", pointer + "/1", pointer + "/2"};
-}
 
 // Whether latex has a sum or difference outside any brackets, so that it needs brackets
 // as a factor: (1 + 2)\hat{i}.
@@ -72,8 +88,7 @@ bool has_top_level_sum(const std::string& latex) {
 }
 
 // A component of a vector as written, ready to stand before its unit vector.
-std::string vector_component(const Problem& p, const std::string& pointer, double x) {
-  const WrittenNumber* w = p.written_at(pointer);
+std::string vector_component(const WrittenNumber* w, double x) {
   if (!w) return format_given(x);
   std::string latex = w->exact.latex;
   if (w->plain) return latex;
@@ -88,34 +103,60 @@ std::string vector_component(const Problem& p, const std::string& pointer, doubl
   return latex;
 }
 
-// A given vector as written, then its value when it was written with expressions:
+// A given vector as written, then its value when it was written with expressions, appended:
 // L = \sin 60^\circ\,\hat{i} + \cos 60^\circ\,\hat{k} \approx 0.866\hat{i} + 0.5\hat{k}.
-std::string given_vector(const Problem& p, const std::string& pointer, const Vec3& v) {
-  std::vector<std::string> c;
-  for (int i = 0; i < 3; ++i) c.push_back(vector_component(p, pointer + "/" + std::to_string(i), v[i]));
-  return vector_latex(c, true) + value_after(p, components(pointer), {v.x, v.y, v.z}, [](const std::vector<std::string>& shown) {
-           return vector_latex(shown, true);
-         });
+void append_given_vector(std::string& out, const Problem& p, const std::string& pointer, const Vec3& v) {
+  const std::string c[3] = {vector_component(written_at(p, pointer, 0), v.x),
+                            vector_component(written_at(p, pointer, 1), v.y),
+                            vector_component(written_at(p, pointer, 2), v.z)};
+  append_vector_latex(out, {c[0], c[1], c[2]}, true);
+  const double values[] = {v.x, v.y, v.z};
+  append_value_after(out, p, pointer, values, 3, [](const std::vector<std::string>& shown) { return vector_latex(shown, true); });
 }
 
-// A number as the problem wrote it, or a colour as (r, g, b), then its value likewise.
-std::string given_number(const Problem& p, const std::string& pointer, const Value& v) {
-  if (v.is_number()) {
-    return written(p, pointer, v[0]) + value_after(p, {pointer}, {v[0]}, [](const auto& shown) { return shown[0]; });
+// A number or a point (x, y, z) or colour (r, g, b) as the problem wrote it, then its value
+// likewise, appended.
+void append_given_number(std::string& out, const Problem& p, const std::string& pointer, double x) {
+  append_written(out, p.written.empty() ? nullptr : p.written_at(pointer), x);
+  append_value_after(out, p, pointer, &x, 1, [](const std::vector<std::string>& shown) { return shown[0]; });
+}
+
+void append_given_triple(std::string& out, const Problem& p, const std::string& pointer, const double (&v)[3]) {
+  for (int i = 0; i < 3; ++i) {
+    out += i == 0 ? "(" : ", ";
+    append_written(out, written_at(p, pointer, i), v[i]);
   }
-  std::vector<std::string> c;
-  for (int i = 0; i < 3; ++i) c.push_back(written(p, pointer + "/" + std::to_string(i), v[i]));
-  return tuple(c) + value_after(p, components(pointer), {v[0], v[1], v[2]}, tuple);
+  out += ')';
+  append_value_after(out, p, pointer, v, 3, tuple);
+}
+
+void append_given_number(std::string& out, const Problem& p, const std::string& pointer, const Value& v) {
+  if (v.is_number()) return append_given_number(out, p, pointer, v[0]);
+  append_given_triple(out, p, pointer, {v[0], v[1], v[2]});
+}
+
+// "symbol = " and the datum at pointer, as a math span.
+template <class Datum>
+std::string given_math(const std::string& symbol, const Problem& p, const std::string& pointer, const Datum& datum) {
+  std::string latex = symbol;
+  latex += " = ";
+  if constexpr (std::is_same_v<Datum, Vec3>) append_given_vector(latex, p, pointer, datum);
+  else append_given_number(latex, p, pointer, datum);
+  return math(latex);
+}
+
+// A point's position "(x, y, z)" as written, as a math span after "symbol = ".
+std::string point_math(const std::string& symbol, const Problem& p, const std::string& pointer, const Vec3& v) {
+  std::string latex = symbol;
+  latex += " = ";
+  append_given_triple(latex, p, pointer, {v.x, v.y, v.z});
+  return math(latex);
 }
 
 std::string given_number(const Problem& p, const std::string& pointer, double x) {
-  return given_number(p, pointer, Value::number(x));
-}
-
-std::string point_latex(const Problem& p, const std::string& pointer, const Vec3& v) {
-  std::vector<std::string> c;
-  for (int i = 0; i < 3; ++i) c.push_back(written(p, pointer + "/" + std::to_string(i), v[i]));
-  return tuple(c) + value_after(p, components(pointer), {v.x, v.y, v.z}, tuple);
+  std::string out;
+  append_given_number(out, p, pointer, x);
+  return out;
 }
 
 // Where a point of the polygon is: by its ratios, on the screen, or by barycentric weights.
@@ -160,16 +201,18 @@ std::string describe_point(const Problem& p, const SamplePoint& s) {
                                 and_list(weights)));
     }
   }
+  // u = AQ/AB = 0.25
   auto ratio = [&](const std::string& symbol, const std::string& a, const std::string& b, const std::string& c,
                    const std::string& pointer, double value) {
-    return math(fmt::format("{} = {}/{} = {}", symbol, latex_name(a) + latex_name(b), latex_name(a) + latex_name(c),
-                            given_number(p, pointer, value)));
+    const std::string A = latex_name(a);
+    std::string latex = concat({symbol, " = ", A, latex_name(b), "/", A, latex_name(c), " = "});
+    append_given_number(latex, p, pointer, value);
+    return math(latex);
   };
-  return (fmt::format("{} lies in polygon {}, on the scan line through {} on edge {}{} and {} on edge {}{}: {}, {}, {}.",
-                            P, s.face, Q.name, Q.from, Q.to, R.name, R.from, R.to,
-                            ratio(sym("u"), Q.from, Q.name, Q.to, Q.pointer + "/ratio", Q.ratio),
-                            ratio(sym("w"), R.from, R.name, R.to, R.pointer + "/ratio", R.ratio),
-                            ratio(sym("t"), Q.name, P, R.name, s.pointer + "/span_ratio", s.span_ratio)));
+  return concat({P, " lies in polygon ", s.face, ", on the scan line through ", Q.name, " on edge ", Q.from, Q.to, " and ",
+                 R.name, " on edge ", R.from, R.to, ": ", ratio(sym("u"), Q.from, Q.name, Q.to, Q.pointer + "/ratio", Q.ratio),
+                 ", ", ratio(sym("w"), R.from, R.name, R.to, R.pointer + "/ratio", R.ratio), ", ",
+                 ratio(sym("t"), Q.name, P, R.name, s.pointer + "/span_ratio", s.span_ratio), "."});
 }
 
 
@@ -193,13 +236,17 @@ std::string plane_latex(const Vec3& normal, double d, const std::array<std::stri
     if (c == 0) continue;
     auto [negative, mag] = term(i, c);
     if (mag == "1") mag.clear();
-    s += (s.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")) + mag + kVar[i];
+    s += s.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ");
+    s += mag;
+    s += kVar[i];
   }
   if (d != 0) {
     auto [negative, mag] = term(3, d);
-    s += (negative ? " - " : " + ") + mag;
+    s += negative ? " - " : " + ";
+    s += mag;
   }
-  return s + " = 0";
+  s += " = 0";
+  return s;
 }
 
 std::string describe_precision(const Problem& p) {
@@ -212,57 +259,59 @@ std::string describe_precision(const Problem& p) {
 
 std::vector<std::string> describe_given(const Problem& p) {
   std::vector<std::string> out;
+  out.reserve(p.faces.size() + p.vertices.size() + p.lights.size() + p.points.size() + 4);
   if (p.single_point()) {
     const std::string& P = p.point.name;
     const std::string at =
-        p.point.position ? ", at " + math(quantities::position_symbol(latex_name(P)) + " = " + point_latex(p, "/point/position", *p.point.position)) + ","
-                         : "";
-    out.push_back(fmt::format("At the point {}{} the surface has the normal {}.", P, at,
-                              math(named_symbol("N", P) + " = " + given_vector(p, "/point/normal", *p.point.normal))));
+        p.point.position
+            ? concat({", at ", point_math(quantities::position_symbol(latex_name(P)), p, "/point/position", *p.point.position), ","})
+            : "";
+    out.push_back(concat({"At the point ", P, at, " the surface has the normal ",
+                          given_math(named_symbol("N", P), p, "/point/normal", *p.point.normal), "."}));
   }
   for (const auto& f : p.faces) {
     const std::string N = named_symbol("N", f.name);
     switch (f.given) {
       case Face::Given::Normal:
-        out.push_back(fmt::format("Polygon {} has the normal {}.", f.name, math(N + " = " + given_vector(p, f.pointer + "/normal", f.normal))));
+        out.push_back(concat({"Polygon ", f.name, " has the normal ", given_math(N, p, f.pointer + "/normal", f.normal), "."}));
         break;
       case Face::Given::Plane: {
         const std::string plane = f.pointer + "/plane";
         std::array<std::string, 4> coefficients;
-        for (size_t i = 0; i < 4; ++i) {
-          const WrittenNumber* w = p.written_at(plane + "/" + std::to_string(i));
-          if (w) coefficients[i] = w->exact.latex;
+        for (int i = 0; i < 4; ++i) {
+          if (const WrittenNumber* w = written_at(p, plane, i)) coefficients[i] = w->exact.latex;
         }
         // The normal is the plane's first three numbers, so it is written as they are.
-        out.push_back(fmt::format("Polygon {} lies in the plane {}, so its normal is {}.", f.name,
-                                  math(plane_latex(f.normal, f.plane_d, coefficients)),
-                                  math(N + " = " + given_vector(p, plane, f.normal))));
+        out.push_back(concat({"Polygon ", f.name, " lies in the plane ", math(plane_latex(f.normal, f.plane_d, coefficients)),
+                              ", so its normal is ", given_math(N, p, plane, f.normal), "."}));
         break;
       }
       case Face::Given::Vertices: {
         std::string corners;
         for (size_t i = 0; i < f.corners.size(); ++i) {
           // Each corner its own span, and a line may end before any of them.
-          corners += std::string(i ? "," : "") + list_break() + " " + math(quantities::subscript("P", latex_name(f.name) + "," + std::to_string(i + 1)) +
-                                            " = " + point_latex(p, f.pointer + "/vertices/" + std::to_string(i), f.corners[i]));
+          corners += std::string(i ? "," : "") + list_break() + " " +
+                     point_math(quantities::subscript("P", latex_name(f.name) + "," + std::to_string(i + 1)), p,
+                                f.pointer + "/vertices/" + std::to_string(i), f.corners[i]);
         }
-        out.push_back(fmt::format("Polygon {} has the vertices{}, counter-clockwise seen from the front.", f.name, corners));
+        out.push_back(concat({"Polygon ", f.name, " has the vertices", corners, ", counter-clockwise seen from the front."}));
         break;
       }
     }
   }
   for (const auto& v : p.vertices) {
     const std::string at =
-        v.position ? ", at " + math(quantities::position_symbol(latex_name(v.name)) + " = " + point_latex(p, v.pointer + "/position", *v.position)) + ","
-                   : "";
+        v.position
+            ? concat({", at ", point_math(quantities::position_symbol(latex_name(v.name)), p, v.pointer + "/position", *v.position), ","})
+            : "";
     if (v.normal) {
-      out.push_back(fmt::format("Vertex {}{} has the normal {}.", v.name, at,
-                                math(named_symbol("N", v.name) + " = " + given_vector(p, v.pointer + "/normal", *v.normal))));
+      out.push_back(concat({"Vertex ", v.name, at, " has the normal ",
+                            given_math(named_symbol("N", v.name), p, v.pointer + "/normal", *v.normal), "."}));
+    } else if (v.faces.size() == 1) {
+      out.push_back(concat({"Vertex ", v.name, at, " belongs to polygon ", v.faces[0], " only."}));
     } else {
-      out.push_back(v.faces.size() == 1
-                        ? fmt::format("Vertex {}{} belongs to polygon {} only.", v.name, at, v.faces[0])
-                        : fmt::format("Polygons {} meet at vertex {}{}.", and_list(v.faces), v.name,
-                                      at.empty() ? "" : at.substr(0, at.size() - 1)));
+      const std::string_view comma_less = at.empty() ? std::string_view() : std::string_view(at).substr(0, at.size() - 1);
+      out.push_back(concat({"Polygons ", and_list(v.faces), " meet at vertex ", v.name, comma_less, "."}));
     }
   }
   for (size_t k = 0; k < p.lights.size(); ++k) {
@@ -270,37 +319,33 @@ std::vector<std::string> describe_given(const Problem& p) {
     const std::string I = li.empty() ? "I_l" : "I_{l," + li + "}";
     const Light& l = p.lights[k];
     const std::string where =
-        l.at_infinity() ? "at infinity in the direction " + math(quantities::subscript("L", li) + " = " + given_vector(p, l.pointer + "/direction", l.direction))
-                        : "a point light at " + math(quantities::light_position_symbol(p, k) + " = " + point_latex(p, l.pointer + "/position", *l.position));
-    out.push_back(fmt::format("{} {}, with intensity {}.",
-                              p.lights.size() > 1 ? fmt::format("Light {} is", k + 1) : std::string("The light is"),
-                              where, math(I + " = " + given_number(p, l.pointer + "/intensity", l.intensity))));
+        l.at_infinity()
+            ? "at infinity in the direction " + given_math(quantities::subscript("L", li), p, l.pointer + "/direction", l.direction)
+            : "a point light at " + point_math(quantities::light_position_symbol(p, k), p, l.pointer + "/position", *l.position);
+    out.push_back(concat({p.lights.size() > 1 ? "Light " + std::to_string(k + 1) + " is" : std::string("The light is"), " ",
+                          where, ", with intensity ", given_math(I, p, l.pointer + "/intensity", l.intensity), "."}));
   }
-  if (p.viewer) out.push_back(fmt::format("The eye is in the direction {}.", math("V = " + given_vector(p, "/viewer", *p.viewer))));
-  if (p.eye) {
-    out.push_back(fmt::format("The eye is at {}.",
-                              math(std::string(quantities::eye_position_symbol()) + " = " + point_latex(p, "/eye", *p.eye))));
-  }
-  std::vector<std::string> material{math("k_a = " + given_number(p, "/material/ka", p.material.ka)),
-                                    math("k_d = " + given_number(p, "/material/kd", p.material.kd))};
+  if (p.viewer) out.push_back(concat({"The eye is in the direction ", given_math("V", p, "/viewer", *p.viewer), "."}));
+  if (p.eye) out.push_back(concat({"The eye is at ", point_math(quantities::eye_position_symbol(), p, "/eye", *p.eye), "."}));
+  std::vector<std::string> material{given_math("k_a", p, "/material/ka", p.material.ka),
+                                    given_math("k_d", p, "/material/kd", p.material.kd)};
   if (p.specular != Specular::None) {
-    material.push_back(math("k_s = " + given_number(p, "/material/ks", p.material.ks)));
-    material.push_back(math("n = " + given_number(p, "/material/n", p.material.n)));
+    material.push_back(given_math("k_s", p, "/material/ks", p.material.ks));
+    material.push_back(given_math("n", p, "/material/n", p.material.n));
   }
   const Attenuation& a = p.attenuation;
   const std::string attenuation =
       a.form == Attenuation::Form::Notes
-          ? fmt::format("the attenuation is {}, {}", math("d = " + given_number(p, "/attenuation/d", a.d)),
-                        math("K = " + given_number(p, "/attenuation/K", a.K)))
-          : fmt::format("the light fades with the distance d to it by the factor {}{}, where {}",
-                        math(a.clamp ? "f = \\min\\left(1, \\frac{1}{a_0 + a_1 d + a_2 d^{2}}\\right)"
-                                     : "f = \\frac{1}{a_0 + a_1 d + a_2 d^{2}}"),
-                        a.clamp ? " (never more than 1)" : "",
-                        and_list({math("a_0 = " + given_number(p, "/attenuation/a0", a.a0)),
-                                  math("a_1 = " + given_number(p, "/attenuation/a1", a.a1)),
-                                  math("a_2 = " + given_number(p, "/attenuation/a2", a.a2))}));
-  out.push_back(fmt::format("The ambient light is {}; the material has {}; {}.",
-                            math("I_a = " + given_number(p, "/ambient", p.ambient)), and_list(material), attenuation));
+          ? concat({"the attenuation is ", given_math("d", p, "/attenuation/d", a.d), ", ",
+                    given_math("K", p, "/attenuation/K", a.K)})
+          : concat({"the light fades with the distance d to it by the factor ",
+                    math(a.clamp ? "f = \\min\\left(1, \\frac{1}{a_0 + a_1 d + a_2 d^{2}}\\right)"
+                                 : "f = \\frac{1}{a_0 + a_1 d + a_2 d^{2}}"),
+                    a.clamp ? " (never more than 1)" : "", ", where ",
+                    and_list({given_math("a_0", p, "/attenuation/a0", a.a0), given_math("a_1", p, "/attenuation/a1", a.a1),
+                              given_math("a_2", p, "/attenuation/a2", a.a2)})});
+  out.push_back(concat({"The ambient light is ", given_math("I_a", p, "/ambient", p.ambient), "; the material has ",
+                        and_list(material), "; ", attenuation, "."}));
   if (p.colour()) {
     out.push_back("Intensities and coefficients in brackets are given per channel, (red, green, blue); a single "
                   "number applies to all three.");

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <functional>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace shadestep {
@@ -23,6 +25,10 @@ std::string list_break();
 // Writes rich text: each text run through escape_text, each math span through wrap_math.
 std::string render_rich(const std::string& rich, const std::function<std::string(const std::string&)>& escape_text,
                         const std::function<std::string(const std::string&)>& wrap_math);
+
+// The pieces one after another, in one string allocated once: a sentence put together
+// without a string for each piece.
+std::string concat(std::initializer_list<std::string_view> pieces);
 
 // "a", "a and b", "a, b and c": items listed in a sentence.
 std::string and_list(const std::vector<std::string>& items);
