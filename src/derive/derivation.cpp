@@ -148,6 +148,13 @@ bool holds(const Choice& c, const std::vector<Value>& carried) {
 DerivationBuilder::DerivationBuilder(int decimals, Carry carry) {
   d_.decimals_ = decimals;
   d_.carry_ = carry;
+  // Room for a typical problem's quantities (a surface of three vertices under a few lights
+  // has 50 to 150), so that they are not moved again and again as the lists grow.
+  constexpr size_t kTypical = 128;
+  d_.quantities_.reserve(kTypical);
+  d_.step_of_.reserve(kTypical);
+  d_.steps_.reserve(kTypical);
+  d_.by_name_.reserve(kTypical);
 }
 
 QuantityId DerivationBuilder::add_quantity(StepId id, std::string symbol, bool compound, bool given, Value value) {

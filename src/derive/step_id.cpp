@@ -1,5 +1,8 @@
 #include "derive/step_id.h"
 
+#include <charconv>
+#include <string_view>
+
 namespace shadestep {
 
 namespace {
@@ -113,13 +116,36 @@ const char* technique_words(Technique t) {
 }  // namespace
 
 std::string to_string(const StepId& id) {
-  std::string s = technique_name(id.technique);
+  // Appended into one string of the exact size (none beyond the string itself when the
+  // name is short): every quantity of a derivation is named.
+  const std::string_view technique = technique_name(id.technique), kind = kind_name(id);
+  char corner[16], light[16];
+  const std::string_view corner_digits(corner, id.kind == Kind::Corner ? std::to_chars(corner, corner + 16, id.corner).ptr - corner : 0);
+  const std::string_view light_digits(light, id.light > 0 ? std::to_chars(light, light + 16, id.light).ptr - light : 0);
+  std::string s;
+  s.reserve(technique.size() + 1 + kind.size() + (id.at.empty() ? 0 : 1 + id.at.size()) +
+            (corner_digits.empty() ? 0 : 1 + corner_digits.size()) + (id.cell.empty() ? 0 : 2 + id.cell.size()) +
+            (light_digits.empty() ? 0 : 1 + light_digits.size()));
+  s += technique;
   s += '.';
-  s += kind_name(id);
-  if (!id.at.empty()) s += "_" + id.at;
-  if (id.kind == Kind::Corner) s += "_" + std::to_string(id.corner);
-  if (!id.cell.empty()) s += "[" + id.cell + "]";
-  if (id.light > 0) s += "@" + std::to_string(id.light);
+  s += kind;
+  if (!id.at.empty()) {
+    s += '_';
+    s += id.at;
+  }
+  if (!corner_digits.empty()) {
+    s += '_';
+    s += corner_digits;
+  }
+  if (!id.cell.empty()) {
+    s += '[';
+    s += id.cell;
+    s += ']';
+  }
+  if (!light_digits.empty()) {
+    s += '@';
+    s += light_digits;
+  }
   return s;
 }
 
