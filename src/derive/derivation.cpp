@@ -155,6 +155,7 @@ DerivationBuilder::DerivationBuilder(int decimals, Carry carry) {
   d_.step_of_.reserve(kTypical);
   d_.steps_.reserve(kTypical);
   d_.by_name_.reserve(kTypical);
+  d_.pool_.reserve(8 * kTypical, 8 * kTypical);  // a formula has a few nodes
 }
 
 QuantityId DerivationBuilder::add_quantity(StepId id, std::string symbol, bool compound, bool given, Value value) {

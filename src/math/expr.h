@@ -57,6 +57,11 @@ class ExprPool {
   const Node& node(ExprId e) const { return nodes_[e]; }
   ExprId arg(ExprId e, size_t i) const { return args_[nodes_[e].first + i]; }
   size_t size() const { return nodes_.size(); }
+  // Room for this many nodes and arguments before the pool grows again.
+  void reserve(size_t nodes, size_t args) {
+    nodes_.reserve(nodes);
+    args_.reserve(args);
+  }
 
   ExprId ref(QuantityId q);
   ExprId num(double c);
