@@ -101,26 +101,34 @@ RefText Derivation::make_ref_text(QuantityId id) const {
   const Value& v = q.carried;
   // A datum written as an expression prints rounded, unless it is a decimal that short:
   // cos 60° is 0.5, and 0.2·0.2 is 0.04 (its double, 0.04000000000000001, is not shorter).
-  auto shown = [&](double x) {
-    if (x == 0 || (q.given && !q.written)) return format_given(x);
+  auto shown = [&](std::string& out, double x) {
+    if (x == 0 || (q.given && !q.written)) return append_given(out, x);
     if (q.written) {
       const double rounded = round_to(x, decimals_);
-      if (std::fabs(rounded - x) <= 1e-12 * std::max(1.0, std::fabs(x))) return format_given(rounded);
+      if (std::fabs(rounded - x) <= 1e-12 * std::max(1.0, std::fabs(x))) return append_given(out, rounded);
     }
-    return format_fixed(x, decimals_);
+    append_fixed(out, x, decimals_);
   };
   RefText t{q.symbol, q.symbol_compound, "", v.is_vector(), false, {}};
   switch (v.kind) {
-    case ValueKind::Vector:
-      for (int i = 0; i < 3; ++i) t.components.push_back(shown(v[i]));
-      t.number = vector_latex(t.components, q.given);
+    case ValueKind::Vector: {
+      t.components.resize(3);
+      for (int i = 0; i < 3; ++i) shown(t.components[i], v[i]);
+      const std::string_view c[3] = {t.components[0], t.components[1], t.components[2]};
+      t.number.reserve(c[0].size() + c[1].size() + c[2].size() + 3 * 10);  // each \hat{x} and its sign
+      append_vector_latex(t.number, c, q.given);
       t.number_vector = v[0] != 0 || v[1] != 0 || v[2] != 0;  // the zero vector prints as one symbol, 0
       break;
+    }
     case ValueKind::Colour:
-      t.number = "(" + shown(v[0]) + ", " + shown(v[1]) + ", " + shown(v[2]) + ")";
+      for (int i = 0; i < 3; ++i) {
+        t.number += i == 0 ? "(" : ", ";
+        shown(t.number, v[i]);
+      }
+      t.number += ')';
       break;
     case ValueKind::Number:
-      t.number = shown(v.c.x);
+      shown(t.number, v.c.x);
       t.number_negative = t.number[0] == '-';
       break;
   }
