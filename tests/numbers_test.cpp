@@ -161,6 +161,8 @@ std::string given_by_fmt(double x) {
 TEST_CASE("format_fixed and format_given print what printf's digits give, for any double and places", "[numbers]") {
   std::mt19937_64 random(34);
   std::vector<double> xs{0.0, -0.0, 0.5, 4.525, 9.995, 99999999999999.95, 1e14, 1e15, 1e16, 1e22, 1e300, 5e-324,
+                         0.1, 0.09999999999999999, 0.9999999999999999, 9.999999999999998, 1e-9, 0.000000001, 1.5e-9,
+                         281474976710655.5, 28147497671065.55, 2814749767106.555, 0.30000000000000004,
                          1000000000000005.0, 12345678901234.25, 2.0, -7.0, 123456789012345.0, 1e15 - 1, 0.1, 1.0 / 3};
   std::uniform_real_distribution<double> mantissa(1, 10);
   std::uniform_int_distribution<int> exponent(-20, 20), digit(0, 9);
@@ -170,6 +172,14 @@ TEST_CASE("format_fixed and format_given print what printf's digits give, for an
     std::string d = "0.";  // a tie at the 15th digit, as near as a double comes
     for (int j = 0; j < 15; ++j) d += static_cast<char>('0' + digit(random));
     xs.push_back(std::strtod((d + "5e" + std::to_string(exponent(random))).c_str(), nullptr));
+    // A decimal as a problem gives it, of 1 to 9 places and up to 12 digits in all, and the
+    // doubles beside it: format_given finds these without to_chars.
+    std::string places = std::to_string(random() % 1000000000000ULL);
+    const size_t k = 1 + random() % 9;
+    if (places.size() <= k) places.insert(0, k + 1 - places.size(), '0');
+    places.insert(places.size() - k, ".");
+    const double decimal = std::strtod(places.c_str(), nullptr);
+    xs.insert(xs.end(), {decimal, -decimal, std::nextafter(decimal, 0.0), std::nextafter(decimal, 1e300)});
     const auto bits = random();  // any double at all
     double any;
     std::memcpy(&any, &bits, sizeof any);

@@ -59,7 +59,10 @@ constexpr unsigned long long kPow10Int[] = {1ULL,
 bool round_fast(double x, int decimals, unsigned long long& n) {
   const double a = std::fabs(x);
   if (!(a >= 1e-8 && a < 1e14) || decimals < 0 || decimals > 22) return false;
-  int exponent = static_cast<int>(std::floor(std::log10(a)));
+  // The decimal exponent from the binary one: a = f·2^e with 1 ≤ f < 2, so floor(log10 a) is
+  // floor(e·log10 2) or one more (log10 2 ≈ 1233/4096); the loop below puts a guess one off right.
+  const int binary = std::ilogb(a);
+  int exponent = binary >= 0 ? (binary * 1233) / 4096 : -((-binary * 1233 + 4095) / 4096);
   for (int tries = 0; tries < 3; ++tries) {
     const int p = 14 - exponent;
     if (p < 0 || p > 22) return false;
@@ -99,8 +102,30 @@ bool round_fast(double x, int decimals, unsigned long long& n) {
 // and a minus sign where x is negative and the number printed is not 0.
 void place_point(std::string& out, bool negative, std::string_view digits, int zeros, int decimals) {
   const bool zero = std::all_of(digits.begin(), digits.end(), [](char c) { return c == '0'; });
-  if (negative && !zero) out += '-';
   const int length = static_cast<int>(digits.size()) + zeros;
+  if (zeros == 0 && decimals < 24 && digits.size() < 24) {
+    // The usual number, a few digits: written in a buffer, appended once. The digits, after
+    // the zeros that give a short integer a digit before the point, and the point put in
+    // before the last `decimals` of them.
+    char body[48];
+    const int pad = length <= decimals ? decimals + 1 - length : 0;
+    std::memset(body, '0', static_cast<size_t>(pad));
+    std::memcpy(body + pad, digits.data(), digits.size());
+    const int size = pad + length, whole = size - decimals;
+    char text[56];
+    char* p = text;
+    if (negative && !zero) *p++ = '-';
+    std::memcpy(p, body, static_cast<size_t>(whole));
+    p += whole;
+    if (decimals > 0) {
+      *p++ = '.';
+      std::memcpy(p, body + whole, static_cast<size_t>(decimals));
+      p += decimals;
+    }
+    out.append(text, static_cast<size_t>(p - text));
+    return;
+  }
+  if (negative && !zero) out += '-';
   if (length <= decimals) out.append(static_cast<size_t>(decimals + 1 - length), '0');
   out += digits;
   out.append(static_cast<size_t>(zeros), '0');
@@ -196,7 +221,30 @@ void append_given(std::string& out, double x) {
     out.append(digits, static_cast<size_t>(end - digits));
     return;
   }
-  // The shortest decimal that reads back as x, as d.ddde±XX; a problem sheet writes
+  // A decimal of a few places, as problems give them (0.15, -36.5, 1.732): m/10^k for the
+  // least k at which m = round(|x|·10^k) reads back as |x| (m and 10^k are exact doubles, so
+  // the quotient is the double nearest m/10^k). While |x|·10^k < 2^48, a decimal of fewer
+  // places that read back as x would have been found at its own k, and no other of k or k + 1
+  // places is within the half-spacing of doubles around x: m is to_chars' shortest.
+  const double a = std::fabs(x);
+  for (int k = 1; k <= 9 && a * kPow10[k] < 0x1p48; ++k) {
+    const double m = std::nearbyint(a * kPow10[k]);
+    if (m / kPow10[k] != a) continue;
+    char digits[24];
+    const int n = static_cast<int>(std::to_chars(digits, digits + sizeof digits, static_cast<long long>(m)).ptr - digits);
+    if (x < 0) out += '-';
+    if (n <= k) {
+      out += "0.";
+      out.append(static_cast<size_t>(k - n), '0');
+      out.append(digits, static_cast<size_t>(n));
+    } else {
+      out.append(digits, static_cast<size_t>(n - k));
+      out += '.';
+      out.append(digits + (n - k), static_cast<size_t>(k));
+    }
+    return;
+  }
+  // Otherwise the shortest decimal that reads back as x, as d.ddde±XX; a problem sheet writes
   // 0.00001, not 1e-05, so the point is placed here.
   char sci[32];
   const char* end = std::to_chars(sci, sci + sizeof sci, x, std::chars_format::scientific).ptr;
