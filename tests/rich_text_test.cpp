@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "text/latex.h"
 #include "text/rich_text.h"
 
 using namespace shadestep;
@@ -13,4 +14,43 @@ TEST_CASE("concat puts its pieces one after another", "[rich_text]") {
   const std::string long_piece(100, 'x');
   CHECK(concat({long_piece, "y"}) == std::string(100, 'x') + "y");
   CHECK(concat({std::string_view("a\0b", 3), "c"}) == std::string("a\0bc", 4));
+}
+
+namespace {
+
+// A text escaper that marks each run, so that a test sees where the runs fall.
+void bracket_text(std::string& out, std::string_view text) {
+  out += '[';
+  out += text;
+  out += ']';
+}
+
+}  // namespace
+
+TEST_CASE("append_rich adds each text run and each math span to what the string holds", "[rich_text]") {
+  std::string out = "> ";
+  append_rich(out, "Light " + math("L_1") + " and " + math("L_2") + ".", bracket_text, append_dollar_math);
+  CHECK(out == "> [Light ]$L_1$[ and ]$L_2$[.]");
+  // Math at either end: the text runs around it are empty.
+  out.clear();
+  append_rich(out, math("x") + " = 1", bracket_text, append_dollar_math);
+  CHECK(out == "[]$x$[ = 1]");
+  out.clear();
+  append_rich(out, "no math", bracket_text, append_dollar_math);
+  CHECK(out == "[no math]");
+  out.clear();
+  append_rich(out, "", bracket_text, append_dollar_math);
+  CHECK(out.empty());
+}
+
+TEST_CASE("append_rich gives what render_rich gives, for the escapers of Markdown and LaTeX", "[rich_text]") {
+  const std::string rich = "A_1 & *b* " + math("I_{A} = 4.20") + " 50% {x}" + list_break() + " " + math("k_d") + " #";
+  std::string md, tex;
+  append_rich(md, rich, append_markdown_escaped, append_dollar_math);
+  append_rich(tex, rich, append_latex_escaped, append_dollar_math);
+  CHECK(md == "A\\_1 \\& \\*b\\* $I_{A} = 4.20$ 50% {x} $k_d$ \\#");
+  CHECK(tex == "A\\_1 \\& *b* $I_{A} = 4.20$ 50\\% \\{x\\}\\hspace{0pt plus 1fil}\\penalty0\\hspace{0pt plus -1fil} $k_d$ \\#");
+  const auto dollars = [](const std::string& m) { return "$" + m + "$"; };
+  CHECK(md == render_rich(rich, markdown_escape, dollars));
+  CHECK(tex == render_rich(rich, latex_escape_text, dollars));
 }

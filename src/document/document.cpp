@@ -17,7 +17,7 @@ namespace {
 TemplateData text(std::string s) { return TemplateData{std::move(s)}; }
 
 TemplateData step_data(const Derivation& d, const Step& s, int number, const TextFormat& f) {
-  auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
+  auto rich = [&](const std::string& r) { return f.rich(r); };
   TemplateData step = TemplateData::object();
   TemplateData& remarks = put(step, "remarks", TemplateData::list());
   for (const auto& r : s.remarks) append(remarks, text(rich(r)));
@@ -72,7 +72,7 @@ std::string figure_note(const Problem& p) {
 }  // namespace
 
 TemplateData document_data(const Problem& p, const Derivation& d, const TextFormat& f) {
-  auto rich = [&](const std::string& r) { return render_rich(r, f.text, f.inline_math); };
+  auto rich = [&](const std::string& r) { return f.rich(r); };
   TemplateData doc = TemplateData::object();
   put(doc, "title", text(f.text(p.title)));
   // The Given sentences, made once: a composed statement begins with them too.

@@ -10,15 +10,35 @@
 #include "derive/derivation.h"
 #include "document/template_data.h"
 #include "problem/spec.h"
+#include "text/rich_text.h"
 
 namespace shadestep {
 
-// How one output format writes text, math and a step's display equation.
+// How one output format writes text, math and a step's display equation: plain functions
+// that append, so that a sentence is written into one string.
 struct TextFormat {
-  std::function<std::string(const std::string&)> text;         // escapes text from anywhere
-  std::function<std::string(const std::string&)> inline_math;  // "$x$"
-  std::function<std::string(const Derivation&, const Step&)> equation;  // a step's display equation
+  AppendText append_text;  // escapes text from anywhere
+  AppendText append_math;  // "$x$"
+  std::string (*equation)(const Derivation&, const Step&);  // a step's display equation
   bool scan_tables = true;  // a token where each scan-line table goes (render/scan_table.h writes it)
+
+  std::string text(std::string_view s) const {
+    std::string out;
+    append_text(out, s);
+    return out;
+  }
+  std::string inline_math(std::string_view latex) const {
+    std::string out;
+    append_math(out, latex);
+    return out;
+  }
+  // A sentence of rich text (text/rich_text.h), its text escaped and its math delimited.
+  std::string rich(std::string_view r) const {
+    std::string out;
+    out.reserve(r.size() + r.size() / 4);
+    append_rich(out, r, append_text, append_math);
+    return out;
+  }
 };
 
 // Which part of each problem a document holds: the question a student sees, the worked

@@ -150,7 +150,7 @@ std::string latex_pictures(const Pictures& pics, const std::vector<std::string>&
 }
 
 TextFormat latex_format() {
-  return TextFormat{latex_escape_text, [](const std::string& m) { return "$" + m + "$"; }, [](const Derivation& d, const Step& s) { return latex_equation(d, s); }};
+  return TextFormat{append_latex_escaped, append_dollar_math, latex_equation};
 }
 
 std::string render_latex(const std::vector<DocumentProblem>& problems, const DocumentOptions& o, bool fragment,

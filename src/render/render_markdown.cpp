@@ -6,8 +6,7 @@
 namespace shadestep {
 
 TextFormat markdown_format() {
-  return TextFormat{markdown_escape, [](const std::string& m) { return "$" + m + "$"; },
-                    [](const Derivation& d, const Step& s) { return equation_latex(d, s); }};
+  return TextFormat{append_markdown_escaped, append_dollar_math, equation_latex};
 }
 
 namespace {

@@ -15,9 +15,14 @@ namespace {
 
 // Math for Moodle's MathJax filter: inline \( … \), display \[ … \] (the template's), the LaTeX HTML-escaped.
 std::string inline_math(const std::string& latex) { return "\\(" + html_escape(latex) + "\\)"; }
+void append_inline_math(std::string& out, std::string_view latex) {
+  out += "\\(";
+  append_html_escaped(out, latex);
+  out += "\\)";
+}
 
 TextFormat html_format() {
-  return TextFormat{html_escape, inline_math,
+  return TextFormat{append_html_escaped, append_inline_math,
                     [](const Derivation& d, const Step& s) { return html_escape(equation_latex(d, s)); },
                     false};  // the feedback holds the first steps of a scan-line table, not the table
 }
@@ -96,6 +101,11 @@ std::string question_text(const MoodleQuestion& q, const TemplateData& doc, bool
 
 std::string html_escape(const std::string& text) {
   std::string out;
+  append_html_escaped(out, text);
+  return out;
+}
+
+void append_html_escaped(std::string& out, std::string_view text) {
   for (char c : text) {
     switch (c) {
       case '&': out += "&amp;"; break;
@@ -106,7 +116,6 @@ std::string html_escape(const std::string& text) {
         if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
     }
   }
-  return out;
 }
 
 std::string cloze_text(const std::string& html) {

@@ -73,6 +73,11 @@ constexpr std::array<MarkdownCode, 256> kMarkdownCodes = [] {
 std::string latex_escape_text(const std::string& text) {
   std::string out;
   out.reserve(text.size() + 16);
+  append_latex_escaped(out, text);
+  return out;
+}
+
+void append_latex_escaped(std::string& out, std::string_view text) {
   size_t as_is = 0;  // where the bytes not yet written, which print as themselves, start
   for (size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
@@ -95,7 +100,6 @@ std::string latex_escape_text(const std::string& text) {
     as_is = i + 1;
   }
   out.append(text, as_is, std::string::npos);
-  return out;
 }
 
 std::string latex_name(const std::string& name) {
@@ -116,6 +120,11 @@ std::string latex_name(const std::string& name) {
 std::string markdown_escape(const std::string& text) {
   std::string out;
   out.reserve(text.size() + 8);
+  append_markdown_escaped(out, text);
+  return out;
+}
+
+void append_markdown_escaped(std::string& out, std::string_view text) {
   size_t as_is = 0;  // where the bytes not yet written, which print as themselves, start
   for (size_t i = 0; i < text.size(); ++i) {
     const MarkdownCode code = kMarkdownCodes[static_cast<unsigned char>(text[i])];
@@ -128,7 +137,6 @@ std::string markdown_escape(const std::string& text) {
     as_is = i + 1;
   }
   out.append(text, as_is, std::string::npos);
-  return out;
 }
 
 std::string markdown_escape_line(const std::string& text, size_t max_length) {

@@ -8,6 +8,7 @@ namespace shadestep {
 
 // Text-mode LaTeX: every special character prints as itself, and no command can run.
 std::string latex_escape_text(const std::string& text);
+void append_latex_escaped(std::string& out, std::string_view text);
 
 // A name as it appears in math, e.g. as a subscript: "A" stays "A", "top" becomes
 // "\\mathrm{top}", anything with special characters "\\text{…}" with them escaped.
@@ -15,6 +16,7 @@ std::string latex_name(const std::string& name);
 
 // Markdown text: characters that would start emphasis, code, links or math are escaped.
 std::string markdown_escape(const std::string& text);
+void append_markdown_escaped(std::string& out, std::string_view text);
 
 // The same for text that must stay on one line (a heading, a table cell): line breaks
 // become spaces, and text beyond max_length characters is cut, on a character, with an ellipsis.

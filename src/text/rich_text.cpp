@@ -30,6 +30,24 @@ std::string render_rich(const std::string& rich, const std::function<std::string
   return out;
 }
 
+void append_rich(std::string& out, std::string_view rich, AppendText append_text, AppendText append_math) {
+  size_t i = 0;
+  while (i < rich.size()) {
+    const size_t open = rich.find(kOpen, i);
+    append_text(out, rich.substr(i, open == std::string_view::npos ? std::string_view::npos : open - i));
+    if (open == std::string_view::npos) break;
+    const size_t close = rich.find(kClose, open);
+    append_math(out, rich.substr(open + 1, close == std::string_view::npos ? std::string_view::npos : close - open - 1));
+    i = close == std::string_view::npos ? rich.size() : close + 1;
+  }
+}
+
+void append_dollar_math(std::string& out, std::string_view latex) {
+  out += '$';
+  out += latex;
+  out += '$';
+}
+
 std::string rich_to_plain(const std::string& rich) {
   auto plain = [](std::string s) {
     s.erase(std::remove(s.begin(), s.end(), kListBreak), s.end());

@@ -22,6 +22,16 @@ std::string math(const std::string& latex);
 inline constexpr char kListBreak = '\x03';
 std::string list_break();
 
+// How an output format appends a run of text to what it has written: escaped, or as math
+// between its delimiters. A plain function, called once per run with no string made.
+using AppendText = void (*)(std::string& out, std::string_view text);
+
+// Appends rich text to out: each text run through append_text, each math span through append_math.
+void append_rich(std::string& out, std::string_view rich, AppendText append_text, AppendText append_math);
+
+// Math between dollars, "$x$", as Markdown and LaTeX write it inline.
+void append_dollar_math(std::string& out, std::string_view latex);
+
 // Writes rich text: each text run through escape_text, each math span through wrap_math.
 std::string render_rich(const std::string& rich, const std::function<std::string(const std::string&)>& escape_text,
                         const std::function<std::string(const std::string&)>& wrap_math);
