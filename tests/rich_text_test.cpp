@@ -54,3 +54,19 @@ TEST_CASE("append_rich gives what render_rich gives, for the escapers of Markdow
   CHECK(md == render_rich(rich, markdown_escape, dollars));
   CHECK(tex == render_rich(rich, latex_escape_text, dollars));
 }
+
+TEST_CASE("Markdown escaping finds a special character at any place in a run of plain ones", "[rich_text]") {
+  // Plain runs of every length from 0 to 9 before and after each special byte, so that the
+  // special one falls at each place of the four bytes looked at together.
+  for (size_t before = 0; before < 10; ++before) {
+    for (size_t after = 0; after < 10; ++after) {
+      const std::string a(before, 'a'), b(after, 'b');
+      CHECK(markdown_escape(a + "*" + b) == a + "\\*" + b);
+      CHECK(markdown_escape(a + list_break() + b) == a + b);  // a list break is nothing
+      CHECK(markdown_escape(a + "_#" + b) == a + "\\_\\#" + b);
+    }
+  }
+  std::string out = "x ";
+  append_markdown_escaped(out, "The light [1] costs $5 & `more`.");
+  CHECK(out == "x The light \\[1\\] costs \\$5 \\& \\`more\\`.");
+}

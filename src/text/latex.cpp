@@ -125,18 +125,23 @@ std::string markdown_escape(const std::string& text) {
 }
 
 void append_markdown_escaped(std::string& out, std::string_view text) {
-  size_t as_is = 0;  // where the bytes not yet written, which print as themselves, start
-  for (size_t i = 0; i < text.size(); ++i) {
-    const MarkdownCode code = kMarkdownCodes[static_cast<unsigned char>(text[i])];
-    if (code == MarkdownCode::AsIs) continue;
-    out.append(text, as_is, i - as_is);
-    if (code == MarkdownCode::Escape) {
+  const auto code = [&text](size_t i) { return static_cast<unsigned>(kMarkdownCodes[static_cast<unsigned char>(text[i])]); };
+  static_assert(static_cast<unsigned>(MarkdownCode::AsIs) == 0);
+  const size_t n = text.size();
+  size_t as_is = 0, i = 0;  // as_is: where the bytes not yet written, which print as themselves, start
+  while (true) {
+    // Plain bytes, four at a time (their codes OR to AsIs), then one at a time up to the next other.
+    while (i + 4 <= n && (code(i) | code(i + 1) | code(i + 2) | code(i + 3)) == 0) i += 4;
+    while (i < n && code(i) == 0) ++i;
+    if (i == n) break;
+    out.append(text.data() + as_is, i - as_is);
+    if (code(i) == static_cast<unsigned>(MarkdownCode::Escape)) {
       out += '\\';
       out += text[i];
     }
-    as_is = i + 1;
+    as_is = ++i;
   }
-  out.append(text, as_is, std::string::npos);
+  out.append(text.data() + as_is, n - as_is);
 }
 
 std::string markdown_escape_line(const std::string& text, size_t max_length) {
