@@ -209,3 +209,31 @@ TEST_CASE("equation_latex writes each step's forms joined, and the terms cut its
     }
   }
 }
+
+TEST_CASE("A derivation remembers which nodes a clamp zeroes, as clamped_to_zero works them out", "[expr]") {
+  // By hand: max(0, -0.5) is zeroed, max(0, 0.5) is not; a product with a zeroed factor is,
+  // and a sum only when every term is.
+  DerivationBuilder b(2, Carry::Exact);
+  const QuantityId neg = b.given({Technique::Given, Kind::u}, "a", Value::number(-0.5));
+  const QuantityId pos = b.given({Technique::Given, Kind::w}, "b", Value::number(0.5));
+  ExprPool& e = b.e();
+  const ExprId off = e.max0(e.ref(neg)), on = e.max0(e.ref(pos));
+  const ExprId product = e.mul({e.ref(pos), off}), some = e.add({off, on}), none = e.add({off, product});
+  const Derivation& d = b.so_far();
+  CHECK(d.zeroed(off));
+  CHECK_FALSE(d.zeroed(on));
+  CHECK(d.zeroed(product));
+  CHECK_FALSE(d.zeroed(some));
+  CHECK(d.zeroed(none));
+  CHECK(d.zeroed(none));  // asked again: the answer remembered
+  // Every node of every problem's derivation (lights behind included) against the tree walked afresh.
+  for (const auto& entry : std::filesystem::directory_iterator(testing::source_path("problems"))) {
+    if (entry.path().extension() != ".json") continue;
+    const Derivation solved = solve(load_problem(entry.path().string()));
+    const auto carried = [&solved](QuantityId q) -> const Value& { return solved.carried(q); };
+    int differ = 0;
+    for (ExprId n = 0; n < solved.pool().size(); ++n) differ += solved.zeroed(n) != clamped_to_zero(solved.pool(), n, carried);
+    INFO(entry.path().filename().string());
+    CHECK(differ == 0);
+  }
+}

@@ -94,6 +94,15 @@ const RefText& Derivation::ref_text(QuantityId id) const {
   return *cached;
 }
 
+bool Derivation::zeroed(ExprId e) const {
+  // Nodes are only ever added, and a node reads quantities added before it, whose carried
+  // values do not change: the answer of each node holds for good.
+  if (zeroed_.size() < pool_.size()) zeroed_.resize(pool_.size(), -1);
+  signed char& z = zeroed_[e];
+  if (z < 0) z = clamped_to_zero(pool_, e, [this](QuantityId q) -> const Value& { return carried(q); }) ? 1 : 0;
+  return z == 1;
+}
+
 RefText Derivation::make_ref_text(QuantityId id) const {
   const Quantity& q = quantities_[id];
   // The printed number is always the one carried, rounded for display (a bound student's
@@ -247,7 +256,7 @@ namespace {
 // A step a clamp zeroes whole (the diffuse part of a light behind the surface) is 0; its
 // remark says why.
 bool zero_step(const Derivation& d, const Step& s) {
-  return clamped_to_zero(d.pool(), s.formula, [&d](QuantityId q) -> const Value& { return d.carried(q); });
+  return d.zeroed(s.formula);
 }
 
 }  // namespace

@@ -104,6 +104,9 @@ class Derivation {
   // How a quantity prints inside a formula: made once per quantity, when first asked for,
   // and valid while the derivation does not change.
   const RefText& ref_text(QuantityId q) const;
+  // Whether a clamp zeroes the formula node e over the carried values (clamped_to_zero):
+  // worked out once per node, when first asked for, as the values of what it reads never change.
+  bool zeroed(ExprId e) const;
 
  private:
   friend class DerivationBuilder;
@@ -123,6 +126,7 @@ class Derivation {
   // ref_text of each quantity, made when first asked for: a quantity is printed in every
   // formula that reads it. A quantity does not change once added, except to be marked written.
   mutable std::vector<std::optional<RefText>> ref_texts_;
+  mutable std::vector<signed char> zeroed_;  // zeroed() of each node: 1, 0, or −1 before it is asked
 };
 
 // What printing a formula needs of a derivation: how its quantities print, and their carried values.
@@ -131,6 +135,7 @@ class DerivationLookup final : public RenderLookup {
   explicit DerivationLookup(const Derivation& d) : d_(d) {}
   const RefText& text(QuantityId q) const override { return d_.ref_text(q); }
   const Value& value(QuantityId q) const override { return d_.carried(q); }
+  bool zeroed(const ExprPool&, ExprId e) const override { return d_.zeroed(e); }
 
  private:
   const Derivation& d_;

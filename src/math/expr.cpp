@@ -223,9 +223,7 @@ class Renderer {
     }
   }
 
-  bool zeroed(ExprId e) const {
-    return clamped_to_zero(pool_, e, [this](QuantityId q) -> const Value& { return lookup_.value(q); });
-  }
+  bool zeroed(ExprId e) const { return lookup_.zeroed(pool_, e); }
   size_t kept(ExprId e) const {
     size_t k = 0;
     for (size_t i = 0; i < pool_.node(e).count; ++i) k += !zeroed(arg(e, i));
@@ -245,6 +243,10 @@ class Renderer {
 };
 
 }  // namespace
+
+bool RenderLookup::zeroed(const ExprPool& pool, ExprId e) const {
+  return clamped_to_zero(pool, e, [this](QuantityId q) -> const Value& { return value(q); });
+}
 
 std::vector<QuantityId> references(const ExprPool& pool, ExprId e) {
   std::vector<QuantityId> out;

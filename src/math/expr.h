@@ -129,6 +129,9 @@ class RenderLookup {
   virtual ~RenderLookup() = default;
   virtual const RefText& text(QuantityId q) const = 0;
   virtual const Value& value(QuantityId q) const = 0;  // the carried value, to see which clamps act
+  // clamped_to_zero(pool, e) over value(): a formula asks it of each term of each sum, so a
+  // lookup whose values never change may remember the answer.
+  virtual bool zeroed(const ExprPool& pool, ExprId e) const;
 };
 
 // Each appends to out, which the caller owns and can reuse: no string is made per node.
