@@ -70,3 +70,9 @@ TEST_CASE("Markdown escaping finds a special character at any place in a run of 
   append_markdown_escaped(out, "The light [1] costs $5 & `more`.");
   CHECK(out == "x The light \\[1\\] costs \\$5 \\& \\`more\\`.");
 }
+
+TEST_CASE("The README's example of a rich sentence appended as Markdown", "[rich_text]") {
+  std::string out = "> ";
+  append_rich(out, concat({"Light ", math("L_1"), " and *", math("L_2"), "*."}), append_markdown_escaped, append_dollar_math);
+  CHECK(out == "> Light $L_1$ and \\*$L_2$\\*.");
+}
