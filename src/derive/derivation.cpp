@@ -94,6 +94,15 @@ const RefText& Derivation::ref_text(QuantityId id) const {
   return *cached;
 }
 
+bool Derivation::zeroed(ExprId e) const {
+  // Nodes are only ever added, and a node reads quantities added before it, whose carried
+  // values do not change: the answer of each node holds for good.
+  if (zeroed_.size() < pool_.size()) zeroed_.resize(pool_.size(), -1);
+  signed char& z = zeroed_[e];
+  if (z < 0) z = clamped_to_zero(pool_, e, [this](QuantityId q) -> const Value& { return carried(q); }) ? 1 : 0;
+  return z == 1;
+}
+
 RefText Derivation::make_ref_text(QuantityId id) const {
   const Quantity& q = quantities_[id];
   // The printed number is always the one carried, rounded for display (a bound student's
@@ -101,26 +110,34 @@ RefText Derivation::make_ref_text(QuantityId id) const {
   const Value& v = q.carried;
   // A datum written as an expression prints rounded, unless it is a decimal that short:
   // cos 60° is 0.5, and 0.2·0.2 is 0.04 (its double, 0.04000000000000001, is not shorter).
-  auto shown = [&](double x) {
-    if (x == 0 || (q.given && !q.written)) return format_given(x);
+  auto shown = [&](std::string& out, double x) {
+    if (x == 0 || (q.given && !q.written)) return append_given(out, x);
     if (q.written) {
       const double rounded = round_to(x, decimals_);
-      if (std::fabs(rounded - x) <= 1e-12 * std::max(1.0, std::fabs(x))) return format_given(rounded);
+      if (std::fabs(rounded - x) <= 1e-12 * std::max(1.0, std::fabs(x))) return append_given(out, rounded);
     }
-    return format_fixed(x, decimals_);
+    append_fixed(out, x, decimals_);
   };
   RefText t{q.symbol, q.symbol_compound, "", v.is_vector(), false, {}};
   switch (v.kind) {
-    case ValueKind::Vector:
-      for (int i = 0; i < 3; ++i) t.components.push_back(shown(v[i]));
-      t.number = vector_latex(t.components, q.given);
+    case ValueKind::Vector: {
+      t.components.resize(3);
+      for (int i = 0; i < 3; ++i) shown(t.components[i], v[i]);
+      const std::string_view c[3] = {t.components[0], t.components[1], t.components[2]};
+      t.number.reserve(c[0].size() + c[1].size() + c[2].size() + 3 * 10);  // each \hat{x} and its sign
+      append_vector_latex(t.number, c, q.given);
       t.number_vector = v[0] != 0 || v[1] != 0 || v[2] != 0;  // the zero vector prints as one symbol, 0
       break;
+    }
     case ValueKind::Colour:
-      t.number = "(" + shown(v[0]) + ", " + shown(v[1]) + ", " + shown(v[2]) + ")";
+      for (int i = 0; i < 3; ++i) {
+        t.number += i == 0 ? "(" : ", ";
+        shown(t.number, v[i]);
+      }
+      t.number += ')';
       break;
     case ValueKind::Number:
-      t.number = shown(v.c.x);
+      shown(t.number, v.c.x);
       t.number_negative = t.number[0] == '-';
       break;
   }
@@ -148,6 +165,14 @@ bool holds(const Choice& c, const std::vector<Value>& carried) {
 DerivationBuilder::DerivationBuilder(int decimals, Carry carry) {
   d_.decimals_ = decimals;
   d_.carry_ = carry;
+  // Room for a typical problem's quantities (a surface of three vertices under a few lights
+  // has 50 to 150), so that they are not moved again and again as the lists grow.
+  constexpr size_t kTypical = 128;
+  d_.quantities_.reserve(kTypical);
+  d_.step_of_.reserve(kTypical);
+  d_.steps_.reserve(kTypical);
+  d_.by_name_.reserve(kTypical);
+  d_.pool_.reserve(8 * kTypical, 8 * kTypical);  // a formula has a few nodes
 }
 
 QuantityId DerivationBuilder::add_quantity(StepId id, std::string symbol, bool compound, bool given, Value value) {
@@ -231,7 +256,7 @@ namespace {
 // A step a clamp zeroes whole (the diffuse part of a light behind the surface) is 0; its
 // remark says why.
 bool zero_step(const Derivation& d, const Step& s) {
-  return clamped_to_zero(d.pool(), s.formula, [&d](QuantityId q) -> const Value& { return d.carried(q); });
+  return d.zeroed(s.formula);
 }
 
 }  // namespace
