@@ -2,12 +2,15 @@
 // gradebook with one broken submission, and the notes' own numbers.
 #include <catch2/catch.hpp>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "check/checker.h"
 #include "cli/cli.h"
 #include "test_support.h"
 
@@ -162,6 +165,31 @@ TEST_CASE("The gradebook marks every submission and gives a broken one a row tha
         "/broken.json: line 1, column 22: invalid JSON: value - unexpected '}'; expected '[', '{', or a literal\"\n");
   CHECK(r.out == "alice: 3 of 3\nbob: 1 of 3\n" + s + "/broken.json: not marked: line 1, column 22: invalid JSON: "
                  "value - unexpected '}'; expected '[', '{', or a literal\n");
+}
+
+TEST_CASE("A gradebook holds one submission's verdicts at a time, however large the class", "[answers]") {
+  // Each submission has 5 verdicts (flat right, I_A rounded, gouraud wrong, phong missing, an
+  // unknown id); a gradebook that kept its reports until the end would hold 1,500 at once.
+  shadestep::testing::TempDir dir;
+  const fs::path subs = dir.path / "subs";
+  fs::create_directories(subs);
+  for (int i = 0; i < 300; ++i) {
+    std::ofstream(subs / fmt::format("s{:03}.json", i))
+        << fmt::format(R"({{"student": "s{:03}", "answers": {{"flat": 3.86, "gouraud.I_A": 4.2, "gouraud": 4.60, "phonq": 1}}}})", i);
+  }
+  using Tally = shadestep::LiveTally<shadestep::Verdict>;
+  const long before = Tally::live();
+  Tally::reset_peak();
+  const std::string csv = (dir.path / "grades.csv").string();
+  const Run r = check({kRogers, subs.string(), "--gradebook", csv});
+  CHECK(r.status == 1);
+  CHECK(Tally::live() == before);
+  CHECK(Tally::peak() - before >= 5);    // a submission's own verdicts were counted
+  CHECK(Tally::peak() - before <= 16);   // and no more than a vector of them growing
+  const std::string grades = read(csv);
+  CHECK(std::count(grades.begin(), grades.end(), '\n') == 301);
+  CHECK(grades.find("\ns299," + subs.string() + "/s299.json,1,3,correct,incorrect,missing,\n") != std::string::npos);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 300);
 }
 
 TEST_CASE("A spreadsheet formula in a student's name is kept as text", "[answers]") {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 
+#include "check/checker.h"
 #include "test_support.h"
 #include "vary/roster.h"
 #include "vary/vary.h"
@@ -343,4 +344,32 @@ TEST_CASE("check --variants marks the others when one submission has no variant"
   CHECK(csv.rfind("student,file,score,max,flat.I_P,gouraud.I_P,phong.I_P,error\n001," + good + ",3,3,correct,correct,correct,\n", 0) == 0);
   CHECK(csv.find(stranger + "," + stranger + ",,,,,,\"" + stranger + ": /student: student \"\"999\"\" has no variant in ") !=
         std::string::npos);
+}
+
+TEST_CASE("check --variants keeps the markers of a few variants, not of the whole class", "[vary][check]") {
+  // 20 variants, each student's file marked in turn, then 001's second file: a gradebook that
+  // kept every variant's marker would hold 20 at once.
+  TempDir dir;
+  REQUIRE(run({"vary", kTemplate, "--count", "20", "--out-dir", dir.file("v")}).status == 0);
+  std::vector<std::string> files;
+  for (int i = 1; i <= 20; ++i) {
+    files.push_back(dir.write(fmt::format("s{:02}.json", i), fmt::format(R"({{"student": "{:03}", "answers": {{"flat": 1}}}})", i)));
+  }
+  files.push_back(dir.write("s21.json", R"({"student": "001", "answers": {"flat": 1}})"));
+  using Tally = LiveTally<Marker>;
+  const long before = Tally::live();
+  Tally::reset_peak();
+  std::vector<std::string> args{"check", "--variants", dir.file("v")};
+  args.insert(args.end(), files.begin(), files.end());
+  args.insert(args.end(), {"--gradebook", dir.file("g.csv")});
+  const CliResult r = run(args);
+  CHECK(r.status == 1);
+  CHECK(Tally::live() == before);
+  CHECK(Tally::peak() - before >= 8);
+  CHECK(Tally::peak() - before <= 9);  // the 8 kept, and the one being made
+  std::string expected;
+  for (int i = 1; i <= 21; ++i) expected += fmt::format("{:03}: 0 of 3\n", i == 21 ? 1 : i);
+  CHECK(r.out == expected);
+  const std::string csv = read(dir.file("g.csv"));
+  CHECK(csv.find("\n001," + files[20] + ",0,3,incorrect,missing,missing,\n") != std::string::npos);
 }

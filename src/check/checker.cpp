@@ -73,15 +73,9 @@ double CheckingRules::marks(const std::string& id) const {
   return it == weights.end() ? 1.0 : it->second;
 }
 
-std::string status_name(Status s) {
-  switch (s) {
-    case Status::Correct: return "correct";
-    case Status::FollowThrough: return "follow-through";
-    case Status::Incorrect: return "incorrect";
-    case Status::UnknownStep: return "unknown-step";
-    case Status::Missing: return "missing";
-  }
-  return "";
+const std::string& status_name(Status s) {
+  static const std::string names[] = {"correct", "follow-through", "incorrect", "unknown-step", "missing"};
+  return names[static_cast<int>(s)];
 }
 
 bool Report::passed() const {

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,13 +35,34 @@ struct CheckingRules {
 CheckingRules read_checking_rules(const Problem& p, const Derivation& key, const std::optional<std::string>& tolerance);
 
 enum class Status { Correct, FollowThrough, Incorrect, UnknownStep, Missing };
-std::string status_name(Status s);  // "correct", "follow-through", "incorrect", "unknown-step", "missing"
+// "correct", "follow-through", "incorrect", "unknown-step", "missing"
+const std::string& status_name(Status s);
 
 // What a mark is for: a report, which prints each verdict's words (its message, and the
 // answers a follow-through was worked from), or a gradebook, which prints only statuses and
 // scores, so that a verdict's words are not built for it. The verdicts, named mistakes,
 // ranges, marks and credit are the same.
 enum class Detail : unsigned char { Report, Gradebook };
+
+// How many objects of type T this thread holds, and the most it held at once since
+// reset_peak(): a member of each. A gradebook keeps no submission's verdicts once its row is
+// written, nor every variant's Marker, so that marking a class holds as many as marking one
+// submission does (tests count them).
+template <class T>
+class LiveTally {
+ public:
+  LiveTally() noexcept { up(); }
+  LiveTally(const LiveTally&) noexcept { up(); }  // moves too, so that vectors of T move
+  LiveTally& operator=(const LiveTally&) noexcept { return *this; }
+  ~LiveTally() { --live_; }
+  static long live() { return live_; }
+  static long peak() { return peak_; }
+  static void reset_peak() { peak_ = live_; }
+
+ private:
+  static void up() { peak_ = std::max(peak_, ++live_); }
+  inline static thread_local long live_ = 0, peak_ = 0;
+};
 
 struct Verdict {
   std::string id;                     // the step id (as written, for an unknown step)
@@ -54,6 +76,7 @@ struct Verdict {
   std::vector<std::string> used;      // follow-through: the earlier answers it was worked from (Detail::Report)
   bool required = false;
   double marks = 0, credit = 0;
+  LiveTally<Verdict> tally;
 };
 
 struct Report {
@@ -171,6 +194,7 @@ class Marker {
   Ranges key_ranges_;
   std::vector<IllConditioned> ill_conditioned_;
   std::vector<Mistaken> mistaken_;  // each mistake made on the key's own numbers
+  LiveTally<Marker> tally_;
 };
 
 }  // namespace shadestep

@@ -154,30 +154,38 @@ nlohmann::json check_json(const Marker& marker, const Report& report) {
           {"verdicts", verdicts}};
 }
 
-std::string gradebook_csv(const Marker& marker, const std::vector<GradebookRow>& rows) {
-  const auto& required = marker.rules().required;
-  std::string out = "student,file,score,max";
-  for (const auto& id : required) out += "," + csv_field(id);
-  out += ",error\n";
-  for (const auto& row : rows) {
-    if (!row.report) {
-      out += csv_field(row.file) + "," + csv_field(row.file) + ",,";
-      for (size_t i = 0; i < required.size(); ++i) out += ",";
-      out += "," + csv_field(row.error) + "\n";
-      continue;
+Gradebook::Gradebook(const Marker& columns) : required_(columns.rules().required) {
+  csv_ = "student,file,score,max";
+  for (const auto& id : required_) csv_ += "," + csv_field(id);
+  csv_ += ",error\n";
+}
+
+void Gradebook::add(const Report& r) {
+  csv_ += csv_field(r.name()) + "," + csv_field(r.file) + "," + score_text(r.score) + "," + score_text(r.max);
+  for (const auto& id : required_) {
+    const std::string* cell = nullptr;
+    for (const auto& v : r.verdicts) {
+      if (v.id == id && v.status != Status::UnknownStep) cell = &status_name(v.status);
     }
-    const Report& r = *row.report;
-    out += csv_field(r.name()) + "," + csv_field(r.file) + "," + score_text(r.score) + "," + score_text(r.max);
-    for (const auto& id : required) {
-      std::string cell;
-      for (const auto& v : r.verdicts) {
-        if (v.id == id && v.status != Status::UnknownStep) cell = status_name(v.status);
-      }
-      out += "," + cell;
-    }
-    out += ",\n";
+    csv_ += ',';
+    if (cell) csv_ += *cell;
   }
-  return out;
+  csv_ += ",\n";
+}
+
+void Gradebook::add_error(const std::string& file, const std::string& error) {
+  csv_ += csv_field(file) + "," + csv_field(file) + ",,";
+  for (size_t i = 0; i < required_.size(); ++i) csv_ += ",";
+  csv_ += "," + csv_field(error) + "\n";
+}
+
+std::string gradebook_csv(const Marker& marker, const std::vector<GradebookRow>& rows) {
+  Gradebook book(marker);
+  for (const auto& row : rows) {
+    if (row.report) book.add(*row.report);
+    else book.add_error(row.file, row.error);
+  }
+  return book.csv();
 }
 
 }  // namespace shadestep

@@ -60,19 +60,18 @@ std::vector<std::string> expand(const std::vector<std::string>& paths) {
 
 }  // namespace
 
-GradebookRow gradebook_row(const std::string& file, const std::function<Report()>& mark, std::ostream& out,
-                           bool& all_passed) {
-  GradebookRow row{file, std::nullopt, ""};
+void gradebook_row(Gradebook& book, const std::string& file, const std::function<Report()>& mark, std::ostream& out,
+                   bool& all_passed) {
   try {
-    row.report = mark();
-    all_passed = all_passed && row.report->passed();
-    out << fmt::format("{}: {} of {}\n", escape_controls(row.report->name()), row.report->score, row.report->max);
+    const Report report = mark();
+    all_passed = all_passed && report.passed();
+    out << fmt::format("{}: {} of {}\n", escape_controls(report.name()), report.score, report.max);
+    book.add(report);
   } catch (const InputError& e) {
-    row.error = e.what();
     all_passed = false;
     out << fmt::format("{}: not marked: {}\n", escape_controls(file), escape_controls(e.message()));
+    book.add_error(file, e.what());
   }
-  return row;
 }
 
 int run_check(const CheckArgs& a, std::ostream& out) {
@@ -112,15 +111,16 @@ int run_check(const CheckArgs& a, std::ostream& out) {
   }
 
   // One unreadable submission becomes a row that says why; the others are still marked.
-  std::vector<GradebookRow> rows;
+  // Each is marked, its row written and its report let go before the next is read.
+  Gradebook book(marker);
   bool all_passed = true;
   const std::vector<std::string> files = expand(a.submissions);
   for (const auto& file : files) {
-    rows.push_back(gradebook_row(file, [&] { return marker.mark(marker.load(file), Detail::Gradebook); }, out, all_passed));
+    gradebook_row(book, file, [&] { return marker.mark(marker.load(file), Detail::Gradebook); }, out, all_passed);
   }
   std::vector<std::string> inputs = files;
   inputs.push_back(a.problem);
-  write_file_atomically(a.gradebook, gradebook_csv(marker, rows), inputs);
+  write_file_atomically(a.gradebook, book.csv(), inputs);
   return all_passed ? kExitOk : kExitWrongAnswers;
 }
 

@@ -36,10 +36,11 @@ void add_check(CLI::App& app, CheckArgs& args);
 // 1 otherwise. Bad input throws InputError, a misuse of the options UsageError (exit 2).
 int run_check(const CheckArgs& args, std::ostream& out);
 
-// One submission's row of a gradebook: the report `mark` gives, or, when it throws an
-// InputError, a row that says why. Writes the row's line to out ("ann: 2 of 3", or "FILE:
-// not marked: …"), and clears all_passed for a row that is not all correct.
-GradebookRow gradebook_row(const std::string& file, const std::function<Report()>& mark, std::ostream& out,
-                           bool& all_passed);
+// Adds one submission's row to a gradebook: from the report `mark` gives, or, when it throws
+// an InputError, a row that says why. Writes the row's line to out ("ann: 2 of 3", or "FILE:
+// not marked: …"), and clears all_passed for a row that is not all correct. The report is
+// not kept.
+void gradebook_row(Gradebook& book, const std::string& file, const std::function<Report()>& mark, std::ostream& out,
+                   bool& all_passed);
 
 }  // namespace shadestep

@@ -93,26 +93,35 @@ std::map<std::string, std::string> variants_by_student(const std::string& dir) {
 
 }  // namespace
 
+// How many variants' markers a --variants gradebook keeps at once.
+constexpr size_t kMarkersKept = 8;
+
 int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submissions, std::ostream& out) {
   if (a.gradebook.empty()) throw UsageError("--variants marks a class: give --gradebook FILE to write the marks to");
   if (!a.output.empty()) throw UsageError("-o writes one report; with --gradebook the marks go to the CSV");
   const std::map<std::string, std::string> variants = variants_by_student(a.variants);
   const std::optional<std::string> tolerance = a.tolerance.empty() ? std::nullopt : std::optional(a.tolerance);
-  std::map<std::string, std::unique_ptr<Marker>> markers;  // by variant file, made when first needed
+  // The markers of the variants last marked against, by variant file, the latest first: a
+  // student's several files are marked with one, but the class's markers are not all kept
+  // (each holds its key and every mistaken derivation).
+  std::vector<std::pair<std::string, std::unique_ptr<const Marker>>> markers;
   auto marker_for = [&](const std::string& file) -> const Marker& {
-    auto& m = markers[file];
-    if (!m) m = std::make_unique<Marker>(load_problem(file), tolerance);
-    return *m;
+    auto it = std::find_if(markers.begin(), markers.end(), [&](const auto& m) { return m.first == file; });
+    if (it == markers.end()) {
+      auto made = std::make_unique<const Marker>(load_problem(file), tolerance);
+      if (markers.size() == kMarkersKept) markers.pop_back();
+      it = markers.emplace(markers.end(), file, std::move(made));
+    }
+    std::rotate(markers.begin(), it, it + 1);
+    return *markers.front().second;
   };
   // The gradebook's columns: the required steps of the first variant, which every variant of
   // one template shares.
-  const Marker& columns = marker_for(variants.begin()->second);
-
-  std::vector<GradebookRow> rows;
+  Gradebook book(marker_for(variants.begin()->second));
   bool all_passed = true;
   std::vector<std::string> inputs = submissions;
   for (const auto& file : submissions) {
-    rows.push_back(gradebook_row(file, [&] {
+    gradebook_row(book, file, [&] {
       const nlohmann::json document = parse_json_text(read_input_file(file), file);
       const JsonReader root(document, file);
       if (!document.is_object() || !root.has("student")) root.fail("names no \"student\", so it has no variant to be marked against");
@@ -123,13 +132,13 @@ int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submi
       }
       inputs.push_back(it->second);
       const Marker& marker = marker_for(it->second);
-      if (marker.rules().required != columns.rules().required) {
+      if (marker.rules().required != book.columns()) {
         throw InputError(it->second, "", "its required steps differ from the other variants', so it has no column in the gradebook");
       }
       return marker.mark(parse_submission(document, file, marker.key(), marker.problem().point.name), Detail::Gradebook);
-    }, out, all_passed));
+    }, out, all_passed);
   }
-  write_file_atomically(a.gradebook, gradebook_csv(columns, rows), inputs);
+  write_file_atomically(a.gradebook, book.csv(), inputs);
   return all_passed ? kExitOk : kExitWrongAnswers;
 }
 
