@@ -139,36 +139,59 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
   }
 }
 
+std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivation& shape,
+                                             const std::vector<QuantityId>* from_key, const SolveOptions& options) const {
+  std::vector<const Value*> at(shape.quantities().size(), nullptr);
+  for (const auto& [q, v] : bound) {
+    const QuantityId own = from_key ? (*from_key)[q] : q;
+    if (own != kNone) at[own] = &v;
+  }
+  auto n = rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()));
+  if (!n) return std::nullopt;
+  Side s;
+  s.d = &shape;
+  s.n = std::move(*n);
+  return s;
+}
+
 Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std::vector<QuantityId>* from_key,
                           const SolveOptions& options) const {
-  Side s;
   const bool natural = options.mistake == Mistake::None;
   if (shape) {
-    std::vector<const Value*> at(shape->quantities().size(), nullptr);
-    for (const auto& [q, v] : bound) {
-      const QuantityId own = from_key ? (*from_key)[q] : q;
-      if (own != kNone) at[own] = &v;
-    }
-    if (auto n = rework(*shape, at, options.carry.value_or(shape->carry()), options.decimals.value_or(shape->decimals()))) {
-      s.d = shape;
-      s.n = std::move(*n);
-      if (natural) s.natural = &key_natural_;  // a shape without a mistake is the key's
-      return s;
+    if (auto s = on_shape(bound, *shape, from_key, options)) {
+      if (natural) s->natural = &key_natural_;  // a shape without a mistake is the key's
+      return std::move(*s);
     }
   }
-  // A choice went the other way (a light now behind the surface), or no shape: solve.
+  // A choice went the other way (a light now behind the surface), or no shape: the shape an
+  // earlier student's numbers were solved into, when these make the same choices, else solve.
+  for (const Resolved& r : resolved_) {
+    if (r.mistake != options.mistake || r.carry != options.carry || r.decimals != options.decimals) continue;
+    if (auto s = on_shape(bound, *r.d, &r.from_key, options)) {
+      s->natural = r.natural.get();
+      return std::move(*s);
+    }
+  }
   std::map<std::string, Value> named;
   for (const auto& [q, v] : bound) named.emplace(key_.quantity(q).name, v);
   SolveOptions o = options;
   o.bound = &named;
   auto solved = std::make_unique<const Derivation>(solve(problem_, o));
+  std::unique_ptr<const Ranges> own_natural;
+  if (natural) own_natural = std::make_unique<const Ranges>(natural_ranges(*solved));
+  Side s;
   s.d = solved.get();
   s.n = numbers_of(*solved);
-  if (natural) {
-    s.own_natural = std::make_unique<const Ranges>(natural_ranges(*solved));
-    s.natural = s.own_natural.get();
+  s.natural = own_natural.get();
+  if (!bound.empty() && resolved_.size() < kResolvedKept) {  // kept for the students after
+    Resolved r{options.mistake, options.carry, options.decimals, std::move(solved),
+               std::vector<QuantityId>(key_.quantities().size(), kNone), std::move(own_natural)};
+    for (QuantityId q = 0; q < key_.quantities().size(); ++q) r.from_key[q] = r.d->find(key_.quantity(q).name).value_or(kNone);
+    resolved_.push_back(std::move(r));
+  } else {
+    s.solved = std::move(solved);
+    s.own_natural = std::move(own_natural);
   }
-  s.solved = std::move(solved);
   return s;
 }
 
@@ -270,6 +293,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
   Report report;
   report.file = sub.file;
   report.student = sub.student;
+  report.verdicts.reserve(sub.answers.size() + rules_.required.size() + sub.unknown.size());
   Bound all;  // by the key's QuantityId, in derivation order
   all.reserve(sub.answers.size());
   for (const auto& [id, v] : sub.answers) all.emplace_back(*key_.find(id), v);

@@ -174,6 +174,10 @@ class Marker {
   // goes the other way. Nothing when their numbers make a step impossible (a normal of
   // length 0, a value that overflows).
   std::optional<Worked> try_work(const Bound& bound, Mistake m, const Mistaken* shape, const Tolerance& tolerance) const;
+  // Shape's trees worked on `bound` (by the key's QuantityId; from_key maps them to the
+  // shape's own, null: the key's shape): nothing when a choice goes the other way.
+  std::optional<Side> on_shape(const Bound& bound, const Derivation& shape, const std::vector<QuantityId>* from_key,
+                               const SolveOptions& options) const;
   // One side: options.carry and options.decimals say how it carries; with a shape, its
   // trees are worked first, from_key mapping the key's quantities to its own (null: the
   // key's shape). Throws InputError when the solver does.
@@ -194,6 +198,20 @@ class Marker {
   Ranges key_ranges_;
   std::vector<IllConditioned> ill_conditioned_;
   std::vector<Mistaken> mistaken_;  // each mistake made on the key's own numbers
+  // A derivation solved again on a student's numbers, for the options it was solved with:
+  // the shape of every later student's whose numbers make the same choices, which are then
+  // worked through its trees instead of solved again. The first kResolvedKept are kept,
+  // found when first needed (so a Marker is not for several threads at once).
+  struct Resolved {
+    Mistake mistake;
+    std::optional<Carry> carry;
+    std::optional<int> decimals;
+    std::unique_ptr<const Derivation> d;
+    std::vector<QuantityId> from_key;
+    std::unique_ptr<const Ranges> natural;  // without a mistake
+  };
+  static constexpr size_t kResolvedKept = 64;
+  mutable std::vector<Resolved> resolved_;
   LiveTally<Marker> tally_;
 };
 
