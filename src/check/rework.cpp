@@ -1,5 +1,6 @@
 #include "check/rework.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "text/numbers.h"
@@ -28,7 +29,15 @@ std::optional<Numbers> rework(const Derivation& shape, const std::vector<const V
   n.carried.resize(count);
   n.bound.assign(count, 0);
   const auto lookup = [&n](QuantityId r) -> const Value& { return n.carried[r]; };
+  // Each choice is tested as soon as what it looks at is worked out, so that numbers which
+  // take one the other way (a student's, on a shape solved for another's) stop there; the
+  // solver records them in about that order, and any left are tested at the end.
+  const std::vector<Choice>& choices = shape.choices();
+  size_t next = 0;
   for (QuantityId q = 0; q < count; ++q) {
+    for (; next < choices.size() && std::max(choices[next].a, choices[next].b) < q; ++next) {
+      if (!holds(choices[next], n.carried)) return std::nullopt;
+    }
     const Quantity& quantity = shape.quantity(q);
     if (quantity.given) {  // data: never bound, never rounded
       n.value[q] = n.carried[q] = quantity.value;
@@ -49,8 +58,8 @@ std::optional<Numbers> rework(const Derivation& shape, const std::vector<const V
       }
     }
   }
-  for (const Choice& c : shape.choices()) {
-    if (!holds(c, n.carried)) return std::nullopt;
+  for (; next < choices.size(); ++next) {
+    if (!holds(choices[next], n.carried)) return std::nullopt;
   }
   return n;
 }
