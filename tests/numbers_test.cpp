@@ -199,3 +199,21 @@ TEST_CASE("append_fixed and append_given add to what the string holds", "[number
   append_given(s, -36.5);
   CHECK(s == "x = -0.13, 0.00001, 0.00, -36.5");
 }
+
+TEST_CASE("round_to moves a value by at most half a unit of the place and of its 15th significant digit", "[numbers]") {
+  // check/tolerance.cpp leaves out a rounding that cannot reach past an end of a range, on
+  // this bound: |round_to(v, j) − v| ≤ 0.5·10^−j + 0.5·10^−14·|v| (and a little for the
+  // division that makes the double).
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> mantissa(1, 10);
+  std::uniform_int_distribution<int> exponent(-9, 9), places(0, 15);
+  for (int i = 0; i < 100000; ++i) {
+    const double v = (i % 2 ? -1 : 1) * mantissa(random) * std::pow(10.0, exponent(random));
+    const int j = places(random);
+    INFO(v << " at " << j);
+    CHECK(std::fabs(shadestep::round_to(v, j) - v) <= 0.5 * std::pow(10.0, -j) * (1 + 1e-12) + 1e-13 * std::fabs(v));
+  }
+  // Ties and the digits that carry: 0.125 to 2 places, 9.9999999999999995 to 15.
+  CHECK(shadestep::round_to(0.125, 2) == 0.13);
+  CHECK(std::fabs(shadestep::round_to(9.9999999999999995, 15) - 9.9999999999999995) <= 0.5e-15 + 1e-13 * 10);
+}

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -40,8 +41,23 @@ double half_width(const Tolerance& t, double key) {
 // What a student who writes x rounded can write: x itself, or x rounded to K places or a
 // few more (a student may keep more digits than asked for), never anything else near it.
 Interval written(Interval x, int K) {
+  // round_to(v, j) is v's 15 significant digits rounded half up at the j-th place, and so
+  // within half a unit of that place and half a unit of the 15th digit (≤ 0.5e-14·|v|) of v.
+  // An end already further out than that (as after the rounding to K places, more often
+  // than not) is not moved by it: its rounding is not worked out.
+  static const auto half_unit = [] {
+    std::array<double, 16> h{};
+    for (int j = 0; j < 16; ++j) h[j] = 0.5 * std::pow(10.0, -j) * (1 + 1e-12);
+    return h;
+  }();
+  const auto moves = [](double v, int j) { return half_unit[j] + 1e-13 * std::fabs(v); };
   Interval out = x;
-  for (int j = K; j <= std::min(K + 3, 15); ++j) out = hull(out, Interval(round_to(x.lo, j), round_to(x.hi, j)));
+  for (int j = K; j <= std::min(K + 3, 15); ++j) {
+    // As hull(out, Interval(round_to(x.lo, j), round_to(x.hi, j))).
+    const double lo = out.lo <= x.lo - moves(x.lo, j) ? out.lo : std::min(out.lo, round_to(x.lo, j));
+    const double hi = out.hi >= x.hi + moves(x.hi, j) ? out.hi : std::max(out.hi, round_to(x.hi, j));
+    out = Interval(lo, hi);
+  }
   return out;
 }
 
