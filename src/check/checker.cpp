@@ -103,7 +103,6 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
     auto w = try_work({}, m, nullptr, rules_.tolerance);
     if (!w) continue;
     w->ranges = all_ranges(*w);
-    w->known.assign(w->ranges.size(), 1);
     const Derivation& d = w->d();
     Mistaken made{m, std::move(*w), std::vector<QuantityId>(key_.quantities().size(), kNone),
                   std::vector<char>(key_.quantities().size(), 0)};
@@ -246,18 +245,14 @@ IntervalValue Marker::range_of(const Worked& w, QuantityId q) const {
   return r;
 }
 
-const IntervalValue* Marker::range(const Worked& w, const std::string& id) const {
+std::optional<IntervalValue> Marker::range(const Worked& w, const std::string& id) const {
   const auto q = w.d().find(id);
-  if (!q) return nullptr;
-  if (w.known.empty()) {
-    w.ranges.resize(w.d().quantities().size());
-    w.known.assign(w.d().quantities().size(), 0);
+  if (!q) return std::nullopt;
+  if (!w.ranges.empty()) return w.ranges[*q];
+  for (const auto& [at, r] : w.found) {
+    if (at == *q) return r;
   }
-  if (!w.known[*q]) {
-    w.ranges[*q] = range_of(w, *q);
-    w.known[*q] = 1;
-  }
-  return &w.ranges[*q];
+  return w.found.emplace_back(*q, range_of(w, *q)).second;
 }
 
 Ranges Marker::all_ranges(const Worked& w) const {
@@ -279,7 +274,7 @@ std::vector<Marker::MistakenValue> Marker::mistaken_values(const std::string& id
   if (!q) return out;
   for (const Mistaken& mk : mistaken_) {
     if (!mk.affected[*q]) continue;
-    const IntervalValue* named = range(mk.worked, id);
+    const auto named = range(mk.worked, id);
     if (!named) continue;
     out.push_back({mk.mistake, mk.worked.value(*mk.worked.d().find(id)), *named, mistake_message(mk.mistake, mk.worked, id)});
   }
@@ -343,7 +338,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
     if (!from_theirs && (fallback = try_work(before(q), Mistake::None, nullptr, rules_.tolerance))) {
       from_theirs = &*fallback;
     }
-    const IntervalValue* follows = from_theirs ? range(*from_theirs, id) : nullptr;
+    const auto follows = from_theirs ? range(*from_theirs, id) : std::nullopt;
     if (follows && within(given, *follows)) {
       v.status = Status::FollowThrough;
       if (words) {
@@ -365,7 +360,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
       if (!mistaken_[k].affected[q]) continue;
       const Worked* own = with_mistake(k);
       for (const Worked* w : {&mistaken_[k].worked, own}) {
-        const IntervalValue* r = w ? range(*w, id) : nullptr;
+        const auto r = w ? range(*w, id) : std::nullopt;
         if (!r || !within(given, *r)) continue;
         const double off = offset(given, w->value(*w->d().find(id)), *r);
         // A tie (within rounding noise) goes to the mistake first in the table, and to the

@@ -150,8 +150,8 @@ class Marker {
     std::optional<Side> hand;
     Tolerance tolerance;
     bool keep_values = false;  // the key's own (no student's numbers bound in)
-    mutable Ranges ranges;
-    mutable std::vector<char> known;
+    mutable Ranges ranges;  // every quantity's, when all were found at once (else empty)
+    mutable std::vector<std::pair<QuantityId, IntervalValue>> found;  // else those asked for
     const Derivation& d() const { return *main.d; }
     const Value& value(QuantityId q) const { return main.n.value[q]; }
   };
@@ -186,7 +186,7 @@ class Marker {
   // The accepted range of quantity q of w, and of w's step `id` when it has one (found
   // once, then kept), and of all its quantities.
   IntervalValue range_of(const Worked& w, QuantityId q) const;
-  const IntervalValue* range(const Worked& w, const std::string& id) const;
+  std::optional<IntervalValue> range(const Worked& w, const std::string& id) const;
   Ranges all_ranges(const Worked& w) const;
   // What a student whose value of step id is w's is told: the mistake and the right value.
   std::string mistake_message(Mistake m, const Worked& w, const std::string& id) const;
