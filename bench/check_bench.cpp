@@ -3,7 +3,7 @@
 //     one wrong in its own way, so that every verdict needs its ranges, follow-through and
 //     every named mistake;
 //   - a gradebook of 10,000 varied submissions (bench/make_class.py), parsed from memory,
-//     marked, and written as the CSV;
+//     marked, and written as the CSV a row at a time;
 //   - the floor: nlohmann::json::parse alone (the JSON library every input is read with) of
 //     one typical submission's text and of the class's 10,000, against shadestep's reading of
 //     the same text (parse, checks and the answers by step) and its marking of it.
@@ -120,19 +120,16 @@ void BM_Gradebook10000(benchmark::State& state) {
   const auto files = the_class();
   const Marker m(load_problem(kRogers));
   for (auto _ : state) {
-    std::vector<GradebookRow> rows;
-    rows.reserve(files.size());
+    Gradebook book(m);  // a row at a time, as `check --gradebook` writes it
     for (const auto& [file, text] : files) {
-      GradebookRow row{file, std::nullopt, ""};
       try {
-        row.report = m.mark(parse_submission(parse_json_text(text, file), file, m.key(), m.problem().point.name),
-                            Detail::Gradebook);
+        book.add(m.mark(parse_submission(parse_json_text(text, file), file, m.key(), m.problem().point.name),
+                        Detail::Gradebook));
       } catch (const InputError& e) {
-        row.error = e.what();
+        book.add_error(file, e.what());
       }
-      rows.push_back(std::move(row));
     }
-    benchmark::DoNotOptimize(gradebook_csv(m, rows));
+    benchmark::DoNotOptimize(book.csv());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(files.size()));
 }
