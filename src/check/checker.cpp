@@ -73,15 +73,9 @@ double CheckingRules::marks(const std::string& id) const {
   return it == weights.end() ? 1.0 : it->second;
 }
 
-std::string status_name(Status s) {
-  switch (s) {
-    case Status::Correct: return "correct";
-    case Status::FollowThrough: return "follow-through";
-    case Status::Incorrect: return "incorrect";
-    case Status::UnknownStep: return "unknown-step";
-    case Status::Missing: return "missing";
-  }
-  return "";
+const std::string& status_name(Status s) {
+  static const std::string names[] = {"correct", "follow-through", "incorrect", "unknown-step", "missing"};
+  return names[static_cast<int>(s)];
 }
 
 bool Report::passed() const {
@@ -109,7 +103,6 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
     auto w = try_work({}, m, nullptr, rules_.tolerance);
     if (!w) continue;
     w->ranges = all_ranges(*w);
-    w->known.assign(w->ranges.size(), 1);
     const Derivation& d = w->d();
     Mistaken made{m, std::move(*w), std::vector<QuantityId>(key_.quantities().size(), kNone),
                   std::vector<char>(key_.quantities().size(), 0)};
@@ -145,36 +138,59 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
   }
 }
 
+std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivation& shape,
+                                             const std::vector<QuantityId>* from_key, const SolveOptions& options) const {
+  std::vector<const Value*> at(shape.quantities().size(), nullptr);
+  for (const auto& [q, v] : bound) {
+    const QuantityId own = from_key ? (*from_key)[q] : q;
+    if (own != kNone) at[own] = &v;
+  }
+  auto n = rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()));
+  if (!n) return std::nullopt;
+  Side s;
+  s.d = &shape;
+  s.n = std::move(*n);
+  return s;
+}
+
 Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std::vector<QuantityId>* from_key,
                           const SolveOptions& options) const {
-  Side s;
   const bool natural = options.mistake == Mistake::None;
   if (shape) {
-    std::vector<const Value*> at(shape->quantities().size(), nullptr);
-    for (const auto& [q, v] : bound) {
-      const QuantityId own = from_key ? (*from_key)[q] : q;
-      if (own != kNone) at[own] = &v;
-    }
-    if (auto n = rework(*shape, at, options.carry.value_or(shape->carry()), options.decimals.value_or(shape->decimals()))) {
-      s.d = shape;
-      s.n = std::move(*n);
-      if (natural) s.natural = &key_natural_;  // a shape without a mistake is the key's
-      return s;
+    if (auto s = on_shape(bound, *shape, from_key, options)) {
+      if (natural) s->natural = &key_natural_;  // a shape without a mistake is the key's
+      return std::move(*s);
     }
   }
-  // A choice went the other way (a light now behind the surface), or no shape: solve.
+  // A choice went the other way (a light now behind the surface), or no shape: the shape an
+  // earlier student's numbers were solved into, when these make the same choices, else solve.
+  for (const Resolved& r : resolved_) {
+    if (r.mistake != options.mistake || r.carry != options.carry || r.decimals != options.decimals) continue;
+    if (auto s = on_shape(bound, *r.d, &r.from_key, options)) {
+      s->natural = r.natural.get();
+      return std::move(*s);
+    }
+  }
   std::map<std::string, Value> named;
   for (const auto& [q, v] : bound) named.emplace(key_.quantity(q).name, v);
   SolveOptions o = options;
   o.bound = &named;
   auto solved = std::make_unique<const Derivation>(solve(problem_, o));
+  std::unique_ptr<const Ranges> own_natural;
+  if (natural) own_natural = std::make_unique<const Ranges>(natural_ranges(*solved));
+  Side s;
   s.d = solved.get();
   s.n = numbers_of(*solved);
-  if (natural) {
-    s.own_natural = std::make_unique<const Ranges>(natural_ranges(*solved));
-    s.natural = s.own_natural.get();
+  s.natural = own_natural.get();
+  if (!bound.empty() && resolved_.size() < kResolvedKept) {  // kept for the students after
+    Resolved r{options.mistake, options.carry, options.decimals, std::move(solved),
+               std::vector<QuantityId>(key_.quantities().size(), kNone), std::move(own_natural)};
+    for (QuantityId q = 0; q < key_.quantities().size(); ++q) r.from_key[q] = r.d->find(key_.quantity(q).name).value_or(kNone);
+    resolved_.push_back(std::move(r));
+  } else {
+    s.solved = std::move(solved);
+    s.own_natural = std::move(own_natural);
   }
-  s.solved = std::move(solved);
   return s;
 }
 
@@ -229,18 +245,14 @@ IntervalValue Marker::range_of(const Worked& w, QuantityId q) const {
   return r;
 }
 
-const IntervalValue* Marker::range(const Worked& w, const std::string& id) const {
+std::optional<IntervalValue> Marker::range(const Worked& w, const std::string& id) const {
   const auto q = w.d().find(id);
-  if (!q) return nullptr;
-  if (w.known.empty()) {
-    w.ranges.resize(w.d().quantities().size());
-    w.known.assign(w.d().quantities().size(), 0);
+  if (!q) return std::nullopt;
+  if (!w.ranges.empty()) return w.ranges[*q];
+  for (const auto& [at, r] : w.found) {
+    if (at == *q) return r;
   }
-  if (!w.known[*q]) {
-    w.ranges[*q] = range_of(w, *q);
-    w.known[*q] = 1;
-  }
-  return &w.ranges[*q];
+  return w.found.emplace_back(*q, range_of(w, *q)).second;
 }
 
 Ranges Marker::all_ranges(const Worked& w) const {
@@ -262,7 +274,7 @@ std::vector<Marker::MistakenValue> Marker::mistaken_values(const std::string& id
   if (!q) return out;
   for (const Mistaken& mk : mistaken_) {
     if (!mk.affected[*q]) continue;
-    const IntervalValue* named = range(mk.worked, id);
+    const auto named = range(mk.worked, id);
     if (!named) continue;
     out.push_back({mk.mistake, mk.worked.value(*mk.worked.d().find(id)), *named, mistake_message(mk.mistake, mk.worked, id)});
   }
@@ -276,6 +288,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
   Report report;
   report.file = sub.file;
   report.student = sub.student;
+  report.verdicts.reserve(sub.answers.size() + rules_.required.size() + sub.unknown.size());
   Bound all;  // by the key's QuantityId, in derivation order
   all.reserve(sub.answers.size());
   for (const auto& [id, v] : sub.answers) all.emplace_back(*key_.find(id), v);
@@ -325,7 +338,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
     if (!from_theirs && (fallback = try_work(before(q), Mistake::None, nullptr, rules_.tolerance))) {
       from_theirs = &*fallback;
     }
-    const IntervalValue* follows = from_theirs ? range(*from_theirs, id) : nullptr;
+    const auto follows = from_theirs ? range(*from_theirs, id) : std::nullopt;
     if (follows && within(given, *follows)) {
       v.status = Status::FollowThrough;
       if (words) {
@@ -347,7 +360,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
       if (!mistaken_[k].affected[q]) continue;
       const Worked* own = with_mistake(k);
       for (const Worked* w : {&mistaken_[k].worked, own}) {
-        const IntervalValue* r = w ? range(*w, id) : nullptr;
+        const auto r = w ? range(*w, id) : std::nullopt;
         if (!r || !within(given, *r)) continue;
         const double off = offset(given, w->value(*w->d().find(id)), *r);
         // A tie (within rounding noise) goes to the mistake first in the table, and to the

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,13 +35,34 @@ struct CheckingRules {
 CheckingRules read_checking_rules(const Problem& p, const Derivation& key, const std::optional<std::string>& tolerance);
 
 enum class Status { Correct, FollowThrough, Incorrect, UnknownStep, Missing };
-std::string status_name(Status s);  // "correct", "follow-through", "incorrect", "unknown-step", "missing"
+// "correct", "follow-through", "incorrect", "unknown-step", "missing"
+const std::string& status_name(Status s);
 
 // What a mark is for: a report, which prints each verdict's words (its message, and the
 // answers a follow-through was worked from), or a gradebook, which prints only statuses and
 // scores, so that a verdict's words are not built for it. The verdicts, named mistakes,
 // ranges, marks and credit are the same.
 enum class Detail : unsigned char { Report, Gradebook };
+
+// How many objects of type T this thread holds, and the most it held at once since
+// reset_peak(): a member of each. A gradebook keeps no submission's verdicts once its row is
+// written, nor every variant's Marker, so that marking a class holds as many as marking one
+// submission does (tests count them).
+template <class T>
+class LiveTally {
+ public:
+  LiveTally() noexcept { up(); }
+  LiveTally(const LiveTally&) noexcept { up(); }  // moves too, so that vectors of T move
+  LiveTally& operator=(const LiveTally&) noexcept { return *this; }
+  ~LiveTally() { --live_; }
+  static long live() { return live_; }
+  static long peak() { return peak_; }
+  static void reset_peak() { peak_ = live_; }
+
+ private:
+  static void up() { peak_ = std::max(peak_, ++live_); }
+  inline static thread_local long live_ = 0, peak_ = 0;
+};
 
 struct Verdict {
   std::string id;                     // the step id (as written, for an unknown step)
@@ -54,6 +76,7 @@ struct Verdict {
   std::vector<std::string> used;      // follow-through: the earlier answers it was worked from (Detail::Report)
   bool required = false;
   double marks = 0, credit = 0;
+  LiveTally<Verdict> tally;
 };
 
 struct Report {
@@ -127,8 +150,8 @@ class Marker {
     std::optional<Side> hand;
     Tolerance tolerance;
     bool keep_values = false;  // the key's own (no student's numbers bound in)
-    mutable Ranges ranges;
-    mutable std::vector<char> known;
+    mutable Ranges ranges;  // every quantity's, when all were found at once (else empty)
+    mutable std::vector<std::pair<QuantityId, IntervalValue>> found;  // else those asked for
     const Derivation& d() const { return *main.d; }
     const Value& value(QuantityId q) const { return main.n.value[q]; }
   };
@@ -151,6 +174,10 @@ class Marker {
   // goes the other way. Nothing when their numbers make a step impossible (a normal of
   // length 0, a value that overflows).
   std::optional<Worked> try_work(const Bound& bound, Mistake m, const Mistaken* shape, const Tolerance& tolerance) const;
+  // Shape's trees worked on `bound` (by the key's QuantityId; from_key maps them to the
+  // shape's own, null: the key's shape): nothing when a choice goes the other way.
+  std::optional<Side> on_shape(const Bound& bound, const Derivation& shape, const std::vector<QuantityId>* from_key,
+                               const SolveOptions& options) const;
   // One side: options.carry and options.decimals say how it carries; with a shape, its
   // trees are worked first, from_key mapping the key's quantities to its own (null: the
   // key's shape). Throws InputError when the solver does.
@@ -159,7 +186,7 @@ class Marker {
   // The accepted range of quantity q of w, and of w's step `id` when it has one (found
   // once, then kept), and of all its quantities.
   IntervalValue range_of(const Worked& w, QuantityId q) const;
-  const IntervalValue* range(const Worked& w, const std::string& id) const;
+  std::optional<IntervalValue> range(const Worked& w, const std::string& id) const;
   Ranges all_ranges(const Worked& w) const;
   // What a student whose value of step id is w's is told: the mistake and the right value.
   std::string mistake_message(Mistake m, const Worked& w, const std::string& id) const;
@@ -171,6 +198,21 @@ class Marker {
   Ranges key_ranges_;
   std::vector<IllConditioned> ill_conditioned_;
   std::vector<Mistaken> mistaken_;  // each mistake made on the key's own numbers
+  // A derivation solved again on a student's numbers, for the options it was solved with:
+  // the shape of every later student's whose numbers make the same choices, which are then
+  // worked through its trees instead of solved again. The first kResolvedKept are kept,
+  // found when first needed (so a Marker is not for several threads at once).
+  struct Resolved {
+    Mistake mistake;
+    std::optional<Carry> carry;
+    std::optional<int> decimals;
+    std::unique_ptr<const Derivation> d;
+    std::vector<QuantityId> from_key;
+    std::unique_ptr<const Ranges> natural;  // without a mistake
+  };
+  static constexpr size_t kResolvedKept = 64;
+  mutable std::vector<Resolved> resolved_;
+  LiveTally<Marker> tally_;
 };
 
 }  // namespace shadestep
