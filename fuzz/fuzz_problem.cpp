@@ -150,8 +150,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const nlohmann::json document = parse_json_text(text, kFile);
     checks.saw(document);
-    const Problem p = apply_options(parse_problem(document, kFile), options_for(text));
-    const Derivation d = solve(p);
+    const SolveOptions options = options_for(text);
+    const Problem p = apply_options(parse_problem(document, kFile), options);
+    const Derivation d = solve(p, options);  // options.max_pixels too
     validate_checking(p, d);
     render_all(checks, p, d);
     render_tables(checks, p, d);

@@ -56,7 +56,8 @@ TEST_CASE("A polygon's corners are each their own math, and LaTeX may end a line
         "counter-clockwise seen from the front.");
   // LaTeX: a ragged break before each corner, and none inside one.
   const std::string brk = "\\hspace{0pt plus 1fil}\\penalty0\\hspace{0pt plus -1fil}";
-  const std::string latex = render_rich(given, latex_escape_text, [](const std::string& m) { return "$" + m + "$"; });
+  std::string latex;
+  append_rich(latex, given, append_latex_escaped, append_dollar_math);
   CHECK(latex == "Polygon 1 has the vertices" + brk + " $P_{1,1} = (0, 0, 0)$," + brk + " $P_{1,2} = (1.2345, 0, 0)$," + brk +
                      " $P_{1,3} = (0, -1, 0.5)$, counter-clockwise seen from the front.");
 }

@@ -225,7 +225,6 @@ TEST_CASE("A derivation remembers which nodes a clamp zeroes, as clamped_to_zero
   CHECK(d.zeroed(product));
   CHECK_FALSE(d.zeroed(some));
   CHECK(d.zeroed(none));
-  CHECK(d.zeroed(none));  // asked again: the answer remembered
   // Every node of every problem's derivation (lights behind included) against the tree walked afresh.
   for (const auto& entry : std::filesystem::directory_iterator(testing::source_path("problems"))) {
     if (entry.path().extension() != ".json") continue;

@@ -223,7 +223,11 @@ TEST_CASE("round_to moves a value by at most half a unit of the place and of its
     INFO(v << " at " << j);
     CHECK(std::fabs(shadestep::round_to(v, j) - v) <= 0.5 * std::pow(10.0, -j) * (1 + 1e-12) + 1e-13 * std::fabs(v));
   }
-  // Ties and the digits that carry: 0.125 to 2 places, 9.9999999999999995 to 15.
+  // Ties and the digits that carry: 0.125 to 2 places; the double below 10,
+  // 9.99999999999999822…, to 14 places, where the 8 after them carries into 10.
   CHECK(shadestep::round_to(0.125, 2) == 0.13);
-  CHECK(std::fabs(shadestep::round_to(9.9999999999999995, 15) - 9.9999999999999995) <= 0.5e-15 + 1e-13 * 10);
+  const double below_ten = std::nextafter(10.0, 0.0);
+  CHECK(below_ten < 10.0);
+  CHECK(shadestep::round_to(below_ten, 14) == 10.0);
+  CHECK(std::fabs(shadestep::round_to(below_ten, 14) - below_ten) <= 0.5e-14 * (1 + 1e-12) + 1e-13 * 10);
 }

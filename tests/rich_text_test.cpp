@@ -43,16 +43,13 @@ TEST_CASE("append_rich adds each text run and each math span to what the string 
   CHECK(out.empty());
 }
 
-TEST_CASE("append_rich gives what render_rich gives, for the escapers of Markdown and LaTeX", "[rich_text]") {
+TEST_CASE("append_rich with the escapers of Markdown and LaTeX", "[rich_text]") {
   const std::string rich = "A_1 & *b* " + math("I_{A} = 4.20") + " 50% {x}" + list_break() + " " + math("k_d") + " #";
   std::string md, tex;
   append_rich(md, rich, append_markdown_escaped, append_dollar_math);
   append_rich(tex, rich, append_latex_escaped, append_dollar_math);
   CHECK(md == "A\\_1 \\& \\*b\\* $I_{A} = 4.20$ 50% {x} $k_d$ \\#");
   CHECK(tex == "A\\_1 \\& *b* $I_{A} = 4.20$ 50\\% \\{x\\}\\hspace{0pt plus 1fil}\\penalty0\\hspace{0pt plus -1fil} $k_d$ \\#");
-  const auto dollars = [](const std::string& m) { return "$" + m + "$"; };
-  CHECK(md == render_rich(rich, markdown_escape, dollars));
-  CHECK(tex == render_rich(rich, latex_escape_text, dollars));
 }
 
 TEST_CASE("Markdown escaping finds a special character at any place in a run of plain ones", "[rich_text]") {

@@ -117,6 +117,8 @@ class Marker {
   const std::vector<IllConditioned>& ill_conditioned() const { return ill_conditioned_; }
 
   Submission load(const std::string& path) const;
+  // Not for several threads at once on one Marker: it keeps the derivations it solves again
+  // (resolved_) for the submissions after.
   Report mark(const Submission& submission, Detail detail = Detail::Report) const;
 
   // The wrong value of step `id` that each mistake gives, made on the key's own numbers, the
@@ -136,7 +138,7 @@ class Marker {
   // derivation solved again when a choice the solver makes on a value went the other way.
   struct Side {
     const Derivation* d = nullptr;
-    std::unique_ptr<const Derivation> solved;  // d, when solved again
+    std::unique_ptr<const Derivation> solved;  // d, when solved again and not kept in resolved_
     Numbers n;
     const Ranges* natural = nullptr;           // what the problem allows (without a mistake)
     std::unique_ptr<const Ranges> own_natural;  // natural, for a derivation solved again

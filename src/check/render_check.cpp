@@ -49,7 +49,9 @@ std::string given_latex(const Value& v) {
 }
 
 std::string md(const std::string& rich) {
-  return render_rich(rich, markdown_escape, [](const std::string& m) { return "$" + m + "$"; });
+  std::string out;
+  append_rich(out, rich, append_markdown_escaped, append_dollar_math);
+  return out;
 }
 
 std::string step_words_of(const Marker& marker, const std::string& id) {

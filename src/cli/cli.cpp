@@ -453,7 +453,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   // A command line that names its command builds only that command's options: CLI11 makes a
   // dozen allocations for each option, a third of a short run. The others are built for the
   // help that lists them all.
-  const std::vector<std::string> commands{"solve", "check", "vary"};
+  const std::vector<std::string> commands{"solve", "check", "vary"};  // each added below
   const bool named = !args.empty() && !args[0].empty() && args[0][0] != '-';
   if (named && std::find(commands.begin(), commands.end(), args[0]) == commands.end()) {
     err << "shadestep: unknown command " << quote(args[0]) << did_you_mean(args[0], commands)

@@ -14,7 +14,6 @@ namespace shadestep {
 namespace {
 
 // Math for Moodle's MathJax filter: inline \( … \), display \[ … \] (the template's), the LaTeX HTML-escaped.
-std::string inline_math(const std::string& latex) { return "\\(" + html_escape(latex) + "\\)"; }
 void append_inline_math(std::string& out, std::string_view latex) {
   out += "\\(";
   append_html_escaped(out, latex);
@@ -27,7 +26,11 @@ TextFormat html_format() {
                     false};  // the feedback holds the first steps of a scan-line table, not the table
 }
 
-std::string rich_html(const std::string& rich) { return render_rich(rich, html_escape, inline_math); }
+std::string rich_html(const std::string& rich) {
+  std::string out;
+  append_rich(out, rich, append_html_escaped, append_inline_math);
+  return out;
+}
 
 // Moodle XML's own escaping (the <text> of every field).
 std::string xml_text(const std::string& text) {
@@ -84,7 +87,9 @@ std::string question_text(const MoodleQuestion& q, const TemplateData& doc, bool
   int number = 0;
   for (const auto& s : q.steps) {
     out += "<b>" + std::to_string(++number) + ".</b> " + cloze_text(rich_html(s.step->title)) + "<br />\n";
-    out += cloze_text(inline_math(d.quantity(*s.step).symbol + " =")) + " ";
+    std::string symbol;
+    append_inline_math(symbol, d.quantity(*s.step).symbol + " =");
+    out += cloze_text(symbol) + " ";
     if (s.boxes.size() == 1) {
       out += sub_question(s.boxes[0]);
     } else {

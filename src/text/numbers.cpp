@@ -65,7 +65,11 @@ bool round_fast(double x, int decimals, unsigned long long& n) {
   int exponent = binary >= 0 ? (binary * 1233) / 4096 : -((-binary * 1233 + 4095) / 4096);
   for (int tries = 0; tries < 3; ++tries) {
     const int p = 14 - exponent;
-    if (p < 0 || p > 22) return false;
+    if (p > 22) {  // a ≥ 1e-8 puts the exponent at −8 or more: the guess was one low
+      ++exponent;
+      continue;
+    }
+    if (p < 0) return false;
     double hi, lo;
     two_product(a, kPow10[p], hi, lo);
     if (hi < 1e14 || (hi == 1e14 && lo < 0)) {  // a < 10^exponent: the exponent is one less
@@ -73,7 +77,7 @@ bool round_fast(double x, int decimals, unsigned long long& n) {
       continue;
     }
     double m = std::nearbyint(hi);
-    const double rest = (hi - m) + lo;  // hi − m is exact: hi < 2^50
+    const double rest = (hi - m) + lo;  // hi − m is exact: m is the integer nearest hi (hi itself from 2^52)
     if (rest == 0.5 || rest == -0.5) return false;  // a tie, or too close to tell
     if (rest > 0.5) m += 1;
     if (rest < -0.5) m -= 1;
@@ -103,7 +107,7 @@ bool round_fast(double x, int decimals, unsigned long long& n) {
 void place_point(std::string& out, bool negative, std::string_view digits, int zeros, int decimals) {
   const bool zero = std::all_of(digits.begin(), digits.end(), [](char c) { return c == '0'; });
   const int length = static_cast<int>(digits.size()) + zeros;
-  if (zeros == 0 && decimals < 24 && digits.size() < 24) {
+  if (zeros == 0 && decimals >= 0 && decimals < 24 && digits.size() < 24) {
     // The usual number, a few digits: written in a buffer, appended once. The digits, after
     // the zeros that give a short integer a digit before the point, and the point put in
     // before the last `decimals` of them.

@@ -1,7 +1,6 @@
 // Sentences with math in them, independent of the output format.
 #pragma once
 
-#include <functional>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -31,10 +30,6 @@ void append_rich(std::string& out, std::string_view rich, AppendText append_text
 
 // Math between dollars, "$x$", as Markdown and LaTeX write it inline.
 void append_dollar_math(std::string& out, std::string_view latex);
-
-// Writes rich text: each text run through escape_text, each math span through wrap_math.
-std::string render_rich(const std::string& rich, const std::function<std::string(const std::string&)>& escape_text,
-                        const std::function<std::string(const std::string&)>& wrap_math);
 
 // The pieces one after another, in one string allocated once: a sentence put together
 // without a string for each piece.
