@@ -30,10 +30,15 @@ namespace {
 
 const std::string kFile = "fuzz.json";
 
-// The command line's --decimals, --carry and --weights, or none of them, from the input.
-SolveOptions options_for(const std::string& text) {
+uint32_t hash_of(const std::string& text) {
   uint32_t h = 2166136261u;  // FNV-1a
   for (unsigned char c : text) h = (h ^ c) * 16777619u;
+  return h;
+}
+
+// The command line's --decimals, --carry and --weights, or none of them, from the input.
+SolveOptions options_for(const std::string& text) {
+  uint32_t h = hash_of(text);
   SolveOptions o;
   // --max-pixels: a larger scan-line table is refused, as the command line refuses one over
   // its limit, so that every input stays quick.
@@ -156,8 +161,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     validate_checking(p, d);
     render_all(checks, p, d);
     render_tables(checks, p, d);
-    render_pictures(checks, p, d);
-    checks.output("moodle_bank", moodle_bank({p}));
+    // The pictures and the Moodle bank (which solves each mistake again) for one input in
+    // four: they cost more than everything else together, and the fuzzer tries more inputs.
+    if (hash_of(text) >> 30 == 0) {
+      render_pictures(checks, p, d);
+      checks.output("moodle_bank", moodle_bank({p}));
+    }
     mark_key(checks, p, d);
   } catch (const InputError& e) {
     checks.error(e);
