@@ -1,11 +1,15 @@
 #include "render/render_latex.h"
 
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
 #include "derive/derivation.h"
+#include "derive/solver.h"
 #include "math/expr.h"
+#include "problem/spec.h"
+#include "test_support.h"
 #include "text/latex.h"
 #include "text/markdown.h"
 #include "text/rich_text.h"
@@ -51,7 +55,8 @@ class AbcLookup final : public RenderLookup {
 // A form and its top-level terms, cut where render_terms says each starts.
 std::vector<std::string> terms(const ExprPool& p, ExprId e, bool substituted, const std::string& before = "") {
   std::string out = before;
-  const std::vector<size_t> starts = render_terms(p, e, AbcLookup(), substituted, out);
+  std::vector<size_t> starts;
+  render_terms(p, e, AbcLookup(), substituted, out, starts);
   std::vector<std::string> cut;
   for (size_t t = 0; t < starts.size(); ++t) {
     cut.push_back(out.substr(starts[t], (t + 1 < starts.size() ? starts[t + 1] : out.size()) - starts[t]));
@@ -233,6 +238,51 @@ TEST_CASE("Math width counts a fraction as the wider of its parts and commands a
   CHECK(latex_math_width("a + b") > latex_math_width("ab"));
 }
 
+TEST_CASE("Math width, worked by hand from its rules", "[latex]") {
+  // A letter or digit 6, a sign 13, . and , 3, a bracket 4.5, \cdot 14, spaces and braces
+  // nothing; a subscript 0.7 of its own width; \frac the wider part + 4; \sqrt 10 + its
+  // argument; \text 6 a character; an escaped brace 4.
+  CHECK(latex_math_width("\\hat{N}_{3} \\cdot \\hat{L}") == Approx(6 + 0.7 * 6 + 14 + 6));
+  CHECK(latex_math_width("\\frac{a + b}{c}") == Approx(6 + 13 + 6 + 4));
+  CHECK(latex_math_width("\\frac{c}{a + b}") == Approx(6 + 13 + 6 + 4));
+  CHECK(latex_math_width("\\sqrt{x^{2}}") == Approx(10 + 6 + 0.7 * 6));
+  CHECK(latex_math_width("I_{l,1}") == Approx(6 + 0.7 * (6 + 3 + 6)));
+  CHECK(latex_math_width("x^2") == Approx(6 + 0.7 * 6));  // a script of one character, no braces
+  CHECK(latex_math_width("\\text{ab} = 0.5") == Approx(12 + 15 + 6 + 3 + 6));
+  CHECK(latex_math_width("\\left(x\\right)") == Approx(4.5 + 6 + 4.5));
+  CHECK(latex_math_width("\\{x\\}") == Approx(4 + 6 + 4));
+  CHECK(latex_math_width("k_{\\{x\\}}") == Approx(6 + 0.7 * (4 + 6 + 4)));
+  CHECK(latex_math_width("a^{b_{c}}") == Approx(6 + 0.7 * (6 + 0.7 * 6)));
+}
+
+TEST_CASE("An equation is set the same from the derivation's one string as from its forms", "[latex]") {
+  // The fast route writes each equation once and measures each term once, a form's width the
+  // sum of its terms'; the forms' route makes every form a string of its own. Both set every
+  // step of every problem alike, at the widths of LaTeX and Markdown and at one so narrow
+  // that nearly every equation is broken.
+  for (const auto& entry : std::filesystem::directory_iterator(testing::source_path("problems"))) {
+    if (entry.path().extension() != ".json") continue;
+    const Derivation d = solve(load_problem(entry.path().string()));
+    for (const double width : {340.0, 420.0, 120.0}) {
+      const EquationLayout layout{width, "[", "]", "<", ">"};
+      for (const Step& s : d.steps()) {
+        INFO(entry.path().filename().string() << " " << d.name(s) << " at " << width);
+        const EquationForms f = equation_forms(d, s);
+        CHECK(broken_equation(d, s, layout) == broken_equation(f, layout));
+        for (const auto& [form, starts] :
+             {std::pair{&f.symbolic, &f.symbolic_terms}, std::pair{&f.substituted, &f.substituted_terms}}) {
+          double sum = 0;
+          for (size_t t = 0; t < starts->size(); ++t) {
+            const size_t to = t + 1 < starts->size() ? (*starts)[t + 1] : form->size();
+            sum += latex_math_width(std::string_view(*form).substr((*starts)[t], to - (*starts)[t]));
+          }
+          CHECK(sum == Approx(latex_math_width(*form)).epsilon(1e-12));
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("Sums render as their top-level terms, each after the first with its sign", "[latex][expr]") {
   ExprPool p;
   const ExprId e = p.add({p.ref(0), p.mul({p.ref(1), p.ref(2)}), p.ref(1)});
@@ -246,7 +296,9 @@ TEST_CASE("Sums render as their top-level terms, each after the first with its s
   // The offsets are into the whole buffer, after whatever it held (the README's example).
   CHECK(terms(p, e, false, "I = ") == std::vector<std::string>{"a", " + b c", " + b"});
   std::string out = "I = ";
-  CHECK(render_terms(p, e, AbcLookup(), true, out) == std::vector<size_t>{4, 5, 21});
+  std::vector<size_t> starts{99};  // appended to what the list holds
+  render_terms(p, e, AbcLookup(), true, out, starts);
+  CHECK(starts == std::vector<size_t>{99, 4, 5, 21});
   CHECK(out == "I = 3 + (-2) \\times 3 + (-2)");
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "text/numbers.h"
 
@@ -292,8 +294,8 @@ EquationForms equation_forms(const Derivation& d, const Step& s) {
     return f;
   }
   const DerivationLookup lookup(d);
-  f.symbolic_terms = render_terms(d.pool(), s.formula, lookup, false, f.symbolic);
-  f.substituted_terms = render_terms(d.pool(), s.formula, lookup, true, f.substituted);
+  render_terms(d.pool(), s.formula, lookup, false, f.symbolic, f.symbolic_terms);
+  render_terms(d.pool(), s.formula, lookup, true, f.substituted, f.substituted_terms);
   d.append_display(f.result, d.value(s));
   return f;
 }
@@ -307,33 +309,58 @@ std::vector<std::string_view> equation_parts(const EquationForms& f) {
 }
 
 std::string equation_latex(const Derivation& d, const Step& s) {
-  // The parts of equation_parts, each written after " = " and taken back out if it only
-  // repeats the part before it.
   std::string out;
   out.reserve(256);
+  append_equation_latex(out, d, s);
+  return out;
+}
+
+EquationSpans append_equation_latex(std::string& out, const Derivation& d, const Step& s, EquationTerms* terms) {
+  // The parts of equation_parts, each written after " = " and taken back out if it only
+  // repeats the part before it.
+  EquationSpans spans;
+  spans.begin[0] = out.size();
   out += d.quantity(s).symbol;
-  size_t last = 0, last_size = out.size();  // the part before
+  spans.end[0] = out.size();
+  spans.count = 1;
+  // Writes a part; gives back where it lies (a repeat: where the part it repeats does).
   const auto part = [&](auto write) {
     out += " = ";
     const size_t start = out.size();
     write();
-    const size_t size = out.size() - start;
-    if (size == last_size && out.compare(start, size, out, last, last_size) == 0) {
+    const size_t size = out.size() - start, last = spans.begin[spans.count - 1];
+    if (size == spans.end[spans.count - 1] - last && out.compare(start, size, out, last, size) == 0) {
       out.resize(start - 3);
-    } else {
-      last = start;
-      last_size = size;
+      return std::pair{last, last + size};
     }
+    spans.begin[spans.count] = start;
+    spans.end[spans.count] = out.size();
+    ++spans.count;
+    return std::pair{start, out.size()};
   };
-  if (zero_step(d, s)) {
-    part([&] { out += zero_text(d.value(s)); });
-    return out;
+  const auto form = [&](int f, bool substituted, const DerivationLookup& lookup) {
+    std::tie(spans.form_begin[f], spans.form_end[f]) = part([&] {
+      if (!terms) {
+        return substituted ? render_substituted(d.pool(), s.formula, lookup, out)
+                           : render_symbolic(d.pool(), s.formula, lookup, out);
+      }
+      std::vector<size_t>& starts = substituted ? terms->substituted : terms->symbolic;
+      const size_t from = starts.size(), start = out.size();
+      render_terms(d.pool(), s.formula, lookup, substituted, out, starts);
+      for (size_t t = from; t < starts.size(); ++t) starts[t] -= start;
+    });
+  };
+  if (zero_step(d, s)) {  // every form is the 0, one term
+    const auto [begin, end] = part([&] { out += zero_text(d.value(s)); });
+    for (int f = 0; f < 2; ++f) spans.form_begin[f] = begin, spans.form_end[f] = end;
+    if (terms) terms->symbolic.push_back(0), terms->substituted.push_back(0);
+    return spans;
   }
   const DerivationLookup lookup(d);
-  part([&] { render_symbolic(d.pool(), s.formula, lookup, out); });
-  part([&] { render_substituted(d.pool(), s.formula, lookup, out); });
+  form(0, false, lookup);
+  form(1, true, lookup);
   part([&] { d.append_display(out, d.value(s)); });
-  return out;
+  return spans;
 }
 
 }  // namespace shadestep

@@ -219,6 +219,25 @@ EquationForms equation_forms(const Derivation& d, const Step& s);
 std::vector<std::string_view> equation_parts(const EquationForms& f);
 // The parts joined by " = ", written straight into one string.
 std::string equation_latex(const Derivation& d, const Step& s);
+// The same appended to out, with where each part written lies in out (the symbol first),
+// and where the symbolic and the substituted form do (a form left out as a repeat: the part
+// it repeats), so that a renderer can measure and break them without making the forms.
+struct EquationSpans {
+  size_t begin[4], end[4];
+  int count = 0;
+  size_t form_begin[2], form_end[2];  // symbolic, substituted
+  std::string_view part(const std::string& out, int k) const { return {out.data() + begin[k], end[k] - begin[k]}; }
+  std::string_view form(const std::string& out, int f) const {
+    return {out.data() + form_begin[f], form_end[f] - form_begin[f]};
+  }
+};
+// Where each top-level term of the symbolic and the substituted form starts, from the start
+// of its form (see render_terms); appended to, when asked for.
+struct EquationTerms {
+  std::vector<size_t> symbolic, substituted;
+};
+EquationSpans append_equation_latex(std::string& out, const Derivation& d, const Step& s,
+                                    EquationTerms* terms = nullptr);
 
 // A vector in the notes' form "a\hat{i} + b\hat{j} + c\hat{k}", from component strings.
 // Components that are exactly "0" are left out; given vectors also drop unit coefficients

@@ -168,17 +168,15 @@ class Renderer {
 
   // The top-level terms of e, and where each starts. A sum that a clamp leaves with one
   // term is that term.
-  std::vector<size_t> terms(ExprId e) {
+  void terms(ExprId e, std::vector<size_t>& starts) {
     while (pool_.node(e).op == Op::AsColour) e = arg(e, 0);
     const Node& n = pool_.node(e);
-    std::vector<size_t> starts;
     if (n.op == Op::Sub || (n.op == Op::Add && kept(e) != 1)) {
       sum(e, &starts);
     } else {
       starts.push_back(out_.size());
       render(e);
     }
-    return starts;
   }
 
  private:
@@ -265,9 +263,9 @@ void render_substituted(const ExprPool& pool, ExprId e, const RenderLookup& look
   Renderer(pool, lookup, true, out).render(e);
 }
 
-std::vector<size_t> render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted,
-                                 std::string& out) {
-  return Renderer(pool, lookup, substituted, out).terms(e);
+void render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted, std::string& out,
+                  std::vector<size_t>& starts) {
+  Renderer(pool, lookup, substituted, out).terms(e, starts);
 }
 
 }  // namespace shadestep

@@ -149,12 +149,12 @@ class RenderLookup {
 void render_symbolic(const ExprPool& pool, ExprId e, const RenderLookup& lookup, std::string& out);
 // The same formula with every quantity replaced by its number.
 void render_substituted(const ExprPool& pool, ExprId e, const RenderLookup& lookup, std::string& out);
-// Either form, as those write it, and where in out each of its top-level terms starts, so
-// that a line too wide for the page can be broken before a sign: every term after the first
-// starts with its sign (" + b", " - c"). A formula that is not a sum is one term, and so is
-// a sum that its clamps leave with one term.
-std::vector<size_t> render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted,
-                                 std::string& out);
+// Either form, as those write it, and where in out each of its top-level terms starts
+// (appended to starts), so that a line too wide for the page can be broken before a sign:
+// every term after the first starts with its sign (" + b", " - c"). A formula that is not a
+// sum is one term, and so is a sum that its clamps leave with one term.
+void render_terms(const ExprPool& pool, ExprId e, const RenderLookup& lookup, bool substituted, std::string& out,
+                  std::vector<size_t>& starts);
 
 // ---- templates ------------------------------------------------------------------------
 

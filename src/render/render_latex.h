@@ -34,6 +34,7 @@ struct EquationLayout {
 };
 // The equation on one line when it fits `layout.width`, else broken as latex_equation breaks it.
 std::string broken_equation(const EquationForms& forms, const EquationLayout& layout);
+std::string broken_equation(const Derivation& d, const Step& s, const EquationLayout& layout);
 
 // Rough width in points of math set in display style at 11 pt, enough to decide where to
 // break (commands such as \hat count nothing, \frac the wider of its two parts).

@@ -13,7 +13,7 @@ namespace shadestep {
 constexpr double kMarkdownLineWidth = 420;
 
 std::string markdown_equation(const Derivation& d, const Step& s) {
-  return broken_equation(equation_forms(d, s), {kMarkdownLineWidth, "", "", "\\begin{aligned}\n", "\n\\end{aligned}"});
+  return broken_equation(d, s, {kMarkdownLineWidth, "", "", "\\begin{aligned}\n", "\n\\end{aligned}"});
 }
 
 TextFormat markdown_format() { return TextFormat{append_markdown_escaped, append_dollar_math, markdown_equation}; }

@@ -33,6 +33,10 @@ size_t closing(std::string_view s, size_t open) {
 // a run of its own, "$".
 template <class Text, class Math>
 void split(std::string_view s, Text text, Math math) {
+  if (s.find('$') == std::string_view::npos) {  // most statements: no math, no \$
+    text(s);
+    return;
+  }
   size_t from = 0;  // the start of the text not yet given
   for (size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '\\' && i + 1 < s.size() && s[i + 1] == '$') {
