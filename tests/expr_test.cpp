@@ -1,5 +1,6 @@
 #include "math/expr.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -131,6 +132,19 @@ TEST_CASE("references lists each quantity a formula reads once", "[expr]") {
   ExprPool e;
   const ExprId f = e.sub(e.mul({e.num(2), e.ref(7), e.ref(3)}), e.add({e.ref(5), e.ref(3)}));
   CHECK(references(e, f) == std::vector<QuantityId>{7, 3, 5});
+  // A sum of thousands (a mesh's vertex normal): each once, in the order first read.
+  std::vector<ExprId> terms;
+  std::vector<QuantityId> expected;
+  for (QuantityId q = 0; q < 3000; ++q) {
+    const QuantityId r = (q * 7919) % 1000;  // every one of 0..999, three times over, shuffled
+    terms.push_back(e.mul({e.ref(r), e.ref(1000 + r % 3)}));
+    if (q < 1000) expected.push_back(r), expected.push_back(1000 + r % 3);
+  }
+  std::vector<QuantityId> first;
+  for (QuantityId x : expected) {
+    if (std::find(first.begin(), first.end(), x) == first.end()) first.push_back(x);
+  }
+  CHECK(references(e, e.add(terms)) == first);
 }
 
 TEST_CASE("clamps are nodes: max(0, x) and a term that waits for the light", "[expr]") {

@@ -97,6 +97,20 @@ TEST_CASE("A face given by more than 64 corners is refused", "[limits]") {
   CHECK(parse_error(j) == "t.json: /faces/0/vertices: 65 points; a face has at most 64");
 }
 
+TEST_CASE("More than 30,000 corners in all are refused where the faces pass them", "[limits]") {
+  // 468 faces of 64 corners and one of 48 come to 30,000 corners, read; three more, refused.
+  nlohmann::json j = simple_problem();
+  j["faces"][0] = {{"name", "1"}, {"vertices", polygon(64)}};
+  for (int i = 2; i <= 468; ++i) j["faces"].push_back({{"name", "f" + std::to_string(i)}, {"vertices", polygon(64)}});
+  j["faces"].push_back({{"name", "last"}, {"vertices", polygon(48)}});
+  REQUIRE(468 * 64 + 48 == kMaxCornersInAll);
+  CHECK(parse_error(j) == "");
+  j["faces"].push_back({{"name", "over"}, {"vertices", polygon(3)}});
+  CHECK(parse_error(j) ==
+        "t.json: /faces/469/vertices: the faces up to here have 30003 corners; at most 30000 are "
+        "read in all");
+}
+
 TEST_CASE("An output over --max-output is refused, and nothing is written", "[limits][cli]") {
   TempDir dir;
   const std::string full = run({"solve", kRogers}).out;

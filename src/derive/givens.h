@@ -85,19 +85,29 @@ inline std::string light_position_symbol(const Problem& p, size_t k) {
   return position_symbol(li.empty() ? "\\mathrm{light}" : "\\mathrm{light}," + li);
 }
 inline const char* eye_position_symbol() { return "\\mathbf{p}_{\\mathrm{eye}}"; }
-// A corner of a face given by its vertices: the vertex's name when a vertex of the problem is
-// at that corner, else C_1, C_2, … (C_{top,1} when several faces are given by their corners),
-// so that no corner is written like the point P.
-inline std::string corner_symbol(const Problem& p, const Face& f, size_t i) {
-  const Vec3& at = f.corners[i];
-  for (const Vertex& v : p.vertices) {
-    if (v.position && v.position->x == at.x && v.position->y == at.y && v.position->z == at.z)
-      return latex_name(v.name);
+// The symbols of the corners of faces given by their vertices: the vertex's name when a
+// vertex of the problem is at that corner (the first such), else C_1, C_2, … (C_{top,1} when
+// several faces are given by their corners), so that no corner is written like the point P.
+// Made once per problem: a mesh of thousands of faces asks it of every corner.
+class CornerSymbols {
+ public:
+  explicit CornerSymbols(const Problem& p)
+      : several_(std::count_if(p.faces.begin(), p.faces.end(),
+                               [](const Face& g) { return g.given == Face::Given::Vertices; }) > 1) {
+    for (const Vertex& v : p.vertices) {
+      if (v.position) at_.emplace(std::array{v.position->x, v.position->y, v.position->z}, &v.name);
+    }
   }
-  const bool several =
-      std::count_if(p.faces.begin(), p.faces.end(), [](const Face& g) { return g.given == Face::Given::Vertices; }) > 1;
-  return "C_{" + (several ? latex_name(f.name) + "," : std::string()) + std::to_string(i + 1) + "}";
-}
+  std::string operator()(const Face& f, size_t i) const {
+    const Vec3& c = f.corners[i];
+    if (const auto v = at_.find(std::array{c.x, c.y, c.z}); v != at_.end()) return latex_name(*v->second);
+    return "C_{" + (several_ ? latex_name(f.name) + "," : std::string()) + std::to_string(i + 1) + "}";
+  }
+
+ private:
+  bool several_;
+  std::map<std::array<double, 3>, const std::string*> at_;  // a position: the first vertex there
+};
 // The distance from a point to a point light: d_P, as Hearn and Baker's f(d) has it, but r_P
 // when the problem gives the notes' constants d and K, so that their d is never read as it.
 inline const char* distance_symbol(const Problem& p) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <string_view>
 
 #include "derive/flat.h"
 #include "derive/givens.h"
@@ -52,27 +54,30 @@ QuantityId vertex_position(DerivationBuilder& b, const Problem& p, const Vertex&
   return bind(b, p, id, q::position_symbol(latex_name(v.name)), Value::vector(*v.position), {v.pointer + "/position"});
 }
 
-// Whether a technique reads face f's normal: flat shading for a point in it, Gouraud and
-// Phong for a vertex the points' edges end at that takes its normal from the polygons there.
-bool face_normal_read(const Problem& p, const std::string& face) {
+// The faces whose normals a technique reads: flat shading the face of each point, Gouraud
+// and Phong the faces at a vertex the points' edges end at that takes its normal from them.
+// Worked out once: a mesh may have thousands of faces, each at several vertices.
+std::set<std::string_view> faces_whose_normal_is_read(const Problem& p) {
+  std::set<std::string_view> read;
   for (Technique t : p.techniques) {
-    if (t == Technique::Flat &&
-        std::any_of(p.points.begin(), p.points.end(), [&](const SamplePoint& s) { return s.face == face; })) {
-      return true;
-    }
-    if (t != Technique::Gouraud && t != Technique::Phong) continue;
-    for (const auto& name : p.edge_vertices()) {
-      const Vertex& v = p.vertex(name);
-      if (!v.normal && std::find(v.faces.begin(), v.faces.end(), face) != v.faces.end()) return true;
+    if (t == Technique::Flat) {
+      for (const SamplePoint& s : p.points) read.insert(s.face);
+    } else if (t == Technique::Gouraud || t == Technique::Phong) {
+      for (const auto& name : p.edge_vertices()) {
+        const Vertex& v = p.vertex(name);
+        if (!v.normal) read.insert(v.faces.begin(), v.faces.end());
+      }
     }
   }
-  return false;
+  return read;
 }
 
 // The normals given: each polygon's (from its vertices by Newell's method, where a technique
 // reads it), the vertices' own, and a single point's.
 void bind_normals(DerivationBuilder& b, const Problem& p, Givens& g) {
   ExprPool& e = b.e();
+  const std::set<std::string_view> read = faces_whose_normal_is_read(p);
+  const q::CornerSymbols corner_symbol(p);
   for (const auto& f : p.faces) {
     const StepId N{Technique::Given, Kind::N, Place::Face, f.name};
     if (f.given != Face::Given::Vertices) {
@@ -83,7 +88,7 @@ void bind_normals(DerivationBuilder& b, const Problem& p, Givens& g) {
               : bind(b, p, N, named_symbol("N", f.name), Value::vector(f.normal), {at + "/0", at + "/1", at + "/2"});
       continue;
     }
-    if (!face_normal_read(p, f.name)) continue;  // Given lists its corners; nothing is worked from them
+    if (!read.count(f.name)) continue;  // Given lists its corners; nothing is worked from them
     // Newell's method: N = Σ P_i × P_(i+1), twice the polygon's vector area.
     std::vector<QuantityId> corners;
     for (size_t i = 0; i < f.corners.size(); ++i) {
@@ -92,7 +97,7 @@ void bind_normals(DerivationBuilder& b, const Problem& p, Givens& g) {
         continue;
       }
       const StepId corner{Technique::Given, Kind::Corner, Place::Face, f.name, 0, static_cast<int>(i + 1)};
-      corners.push_back(bind(b, p, corner, q::corner_symbol(p, f, i), Value::vector(f.corners[i]),
+      corners.push_back(bind(b, p, corner, corner_symbol(f, i), Value::vector(f.corners[i]),
                              {f.pointer + "/vertices/" + std::to_string(i)}));
     }
     std::vector<ExprId> terms;

@@ -290,6 +290,7 @@ std::vector<std::string> describe_given(const Problem& p) {
     out.push_back(concat({"At the point ", P, at, " the surface has the normal ",
                           given_math(named_symbol("N", P), p, "/point/normal", *p.point.normal), "."}));
   }
+  const quantities::CornerSymbols corner_symbol(p);
   for (const auto& f : p.faces) {
     const std::string N = named_symbol("N", f.name);
     switch (f.given) {
@@ -319,8 +320,7 @@ std::vector<std::string> describe_given(const Problem& p) {
         for (size_t i = 0; i < f.corners.size(); ++i) {
           // Each corner its own span, and a line may end before any of them.
           corners += std::string(i ? "," : "") + list_break() + " " +
-                     point_math(quantities::corner_symbol(p, f, i), p, f.pointer + "/vertices/" + std::to_string(i),
-                                f.corners[i]);
+                     point_math(corner_symbol(f, i), p, f.pointer + "/vertices/" + std::to_string(i), f.corners[i]);
         }
         out.push_back(
             concat({"Polygon ", f.name, " has the vertices", corners, ", counter-clockwise seen from the front."}));

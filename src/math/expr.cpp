@@ -1,6 +1,7 @@
 #include "math/expr.h"
 
 #include <algorithm>
+#include <unordered_set>
 
 #include "text/numbers.h"
 
@@ -44,10 +45,32 @@ ExprId ExprPool::with_role(ExprId e, Role role) {
 
 namespace {
 
+// Every Ref under e, in order, repeats included.
 void collect(const ExprPool& pool, ExprId e, std::vector<QuantityId>& out) {
   const Node& n = pool.node(e);
-  if (n.op == Op::Ref && std::find(out.begin(), out.end(), n.ref) == out.end()) out.push_back(n.ref);
+  if (n.op == Op::Ref) out.push_back(n.ref);
   for (size_t i = 0; i < n.count; ++i) collect(pool, pool.arg(e, i), out);
+}
+
+// Keeps the first of each, in order: by search among a few (a formula reads a handful), by
+// a set among many (a vertex of a mesh sums the normals of thousands of faces).
+void keep_first_of_each(std::vector<QuantityId>& refs) {
+  constexpr size_t kFew = 64;
+  size_t kept = 0;
+  if (refs.size() <= kFew) {
+    for (size_t i = 0; i < refs.size(); ++i) {
+      if (std::find(refs.begin(), refs.begin() + static_cast<std::ptrdiff_t>(kept), refs[i]) ==
+          refs.begin() + static_cast<std::ptrdiff_t>(kept)) {
+        refs[kept++] = refs[i];
+      }
+    }
+  } else {
+    std::unordered_set<QuantityId> seen;
+    for (size_t i = 0; i < refs.size(); ++i) {
+      if (seen.insert(refs[i]).second) refs[kept++] = refs[i];
+    }
+  }
+  refs.resize(kept);
 }
 
 // How tightly a rendered piece binds, to decide where brackets are needed.
@@ -252,6 +275,7 @@ bool RenderLookup::zeroed(const ExprPool& pool, ExprId e) const {
 std::vector<QuantityId> references(const ExprPool& pool, ExprId e) {
   std::vector<QuantityId> out;
   collect(pool, e, out);
+  keep_first_of_each(out);
   return out;
 }
 

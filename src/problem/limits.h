@@ -16,6 +16,10 @@ inline constexpr int kMaxJsonDepth = 64;
 inline constexpr size_t kMaxFaces = 10000;
 inline constexpr size_t kMaxVertices = 10000;
 inline constexpr size_t kMaxCorners = 64;
+// The corners of all the faces given by their corners: 30,000, a mesh of 10,000 triangles.
+// Each is printed and worked (Newell's method), and marking works the derivation again for
+// every mistake it looks for; a file of more is refused as it is read, before that work.
+inline constexpr size_t kMaxCornersInAll = 30000;
 // The points of one problem ("points"): a lecturer's table of points fits in 10,000.
 inline constexpr size_t kMaxPoints = 10000;
 

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_set>
 
 #include "problem/error.h"
 #include "problem/json_reader.h"
@@ -20,18 +21,32 @@
 
 namespace shadestep {
 
-const Face& Problem::face(const std::string& name) const {
-  for (const auto& f : faces) {
-    if (f.name == name) return f;
+namespace {
+
+// The one of items named name: by the index when it knows it, else by search.
+template <typename T>
+const T& named(const std::vector<T>& items, const std::unordered_map<std::string, size_t>& at, const std::string& name,
+               const char* what) {
+  if (const auto it = at.find(name); it != at.end() && it->second < items.size() && items[it->second].name == name) {
+    return items[it->second];
   }
-  throw std::logic_error("no face " + name);
+  for (const auto& item : items) {
+    if (item.name == name) return item;
+  }
+  throw std::logic_error(std::string("no ") + what + " " + name);
 }
 
-const Vertex& Problem::vertex(const std::string& name) const {
-  for (const auto& v : vertices) {
-    if (v.name == name) return v;
-  }
-  throw std::logic_error("no vertex " + name);
+}  // namespace
+
+const Face& Problem::face(const std::string& name) const { return named(faces, face_at, name, "face"); }
+
+const Vertex& Problem::vertex(const std::string& name) const { return named(vertices, vertex_at, name, "vertex"); }
+
+void Problem::index_names() {
+  face_at.clear();
+  vertex_at.clear();
+  for (size_t i = 0; i < faces.size(); ++i) face_at.emplace(faces[i].name, i);
+  for (size_t i = 0; i < vertices.size(); ++i) vertex_at.emplace(vertices[i].name, i);
 }
 
 std::vector<std::string> Problem::edge_vertices(const SamplePoint& s) const {
@@ -119,11 +134,25 @@ std::string read_name(const JsonReader& r) {
 }
 
 // A name used as a reference: it must be one of `known`.
-std::string read_reference(const JsonReader& r, const std::vector<std::string>& known, const std::string& kind) {
-  const std::string s = r.string();
-  if (std::find(known.begin(), known.end(), s) == known.end()) {
-    r.fail(fmt::format("no {} is named {}{}", kind, quote(s), did_you_mean(s, known)));
+// The names a reference may name (the faces', or the vertices'): looked up by hash, as a mesh
+// of thousands of faces names them again and again; kept in order, for "did you mean".
+class KnownNames {
+ public:
+  void add(const std::string& name) {
+    list_.push_back(name);
+    set_.insert(name);
   }
+  bool has(const std::string& name) const { return set_.count(name) > 0; }
+  const std::vector<std::string>& list() const { return list_; }
+
+ private:
+  std::vector<std::string> list_;
+  std::unordered_set<std::string> set_;
+};
+
+std::string read_reference(const JsonReader& r, const KnownNames& known, const std::string& kind) {
+  const std::string s = r.string();
+  if (!known.has(s)) r.fail(fmt::format("no {} is named {}{}", kind, quote(s), did_you_mean(s, known.list())));
   return s;
 }
 
@@ -173,7 +202,7 @@ Face read_face(const JsonReader& r) {
 
 // A face whose corners are named vertices ("vertices": ["A", "B", "C"]) takes their positions,
 // each once; then its normal by Newell's method, as for corners given as points.
-void take_corner_positions(const JsonReader& root, Problem& p, const std::vector<std::string>& vertex_names) {
+void take_corner_positions(const JsonReader& root, Problem& p, const KnownNames& vertex_names) {
   for (size_t k = 0; k < p.faces.size(); ++k) {
     Face& f = p.faces[k];
     if (f.corner_vertices.empty()) continue;
@@ -398,8 +427,7 @@ class Names {
 // "edges" or placed by "screen", "barycentric" or "centroid". index is its place in
 // "points" (none for "point").
 SamplePoint read_point(const JsonReader& pt, const Problem& p, bool single, std::optional<size_t> index,
-                       const std::vector<std::string>& face_names, const std::vector<std::string>& vertex_names,
-                       Names& names) {
+                       const KnownNames& face_names, const KnownNames& vertex_names, Names& names) {
   pt.require_object(kPointKeys);
   SamplePoint s;
   s.pointer = pt.pointer();
@@ -532,17 +560,24 @@ bool read_single_point(const JsonReader& root) {
 }
 
 // "faces": each polygon; their names, for the vertices to refer to.
-std::vector<std::string> read_faces(const JsonReader& root, Problem& p, Names& names) {
-  std::vector<std::string> face_names;
+KnownNames read_faces(const JsonReader& root, Problem& p, Names& names) {
+  KnownNames face_names;
+  size_t corners = 0;
   for (const auto& fr : items(root.at("faces"), 1, "an array of at least one face", kMaxFaces, "faces")) {
     p.faces.push_back(read_face(fr));
+    corners += fr.has("vertices") ? fr.at("vertices").array_size(0, "") : 0;
+    if (corners > kMaxCornersInAll) {
+      fr.at("vertices")
+          .fail(fmt::format("the faces up to here have {} corners; at most {} are read in all", corners,
+                            kMaxCornersInAll));
+    }
     names.claim(fr.at("name"), p.faces.back().name);
-    face_names.push_back(p.faces.back().name);
+    face_names.add(p.faces.back().name);
   }
   return face_names;
 }
 
-Vertex read_vertex(const JsonReader& vr, const std::vector<std::string>& face_names, Names& names) {
+Vertex read_vertex(const JsonReader& vr, const KnownNames& face_names, Names& names) {
   vr.require_object({"name", "faces", "normal", "intensity", "position"});
   Vertex v;
   v.name = read_name(vr);
@@ -557,11 +592,10 @@ Vertex read_vertex(const JsonReader& vr, const std::vector<std::string>& face_na
     v.normal = vr.at("normal").nonzero_vec3();
   } else {
     const JsonReader fs = vr.at("faces");
+    std::unordered_set<std::string> listed;
     for (const auto& f : items(fs, 1, "an array of the names of the faces that meet there", kMaxFaces, "faces")) {
       const std::string name = read_reference(f, face_names, "face");
-      if (std::find(v.faces.begin(), v.faces.end(), name) != v.faces.end()) {
-        f.fail(fmt::format("face {} is listed twice", quote(name)));
-      }
+      if (!listed.insert(name).second) f.fail(fmt::format("face {} is listed twice", quote(name)));
       v.faces.push_back(name);
     }
   }
@@ -570,12 +604,11 @@ Vertex read_vertex(const JsonReader& vr, const std::vector<std::string>& face_na
 }
 
 // "vertices": each vertex, by its normal or the faces that meet there; their names.
-std::vector<std::string> read_vertices(const JsonReader& root, Problem& p, const std::vector<std::string>& face_names,
-                                       Names& names) {
-  std::vector<std::string> vertex_names;
+KnownNames read_vertices(const JsonReader& root, Problem& p, const KnownNames& face_names, Names& names) {
+  KnownNames vertex_names;
   for (const auto& vr : items(root.at("vertices"), 1, "an array of vertices", kMaxVertices, "vertices")) {
     p.vertices.push_back(read_vertex(vr, face_names, names));
-    vertex_names.push_back(p.vertices.back().name);
+    vertex_names.add(p.vertices.back().name);
     // Given intensities or lit vertices, not both: an interpolation never mixes the two.
     const bool given = p.vertices.back().intensity.has_value();
     if (given != p.vertices.front().intensity.has_value()) {
@@ -765,8 +798,8 @@ void read_illumination(const JsonReader& root, Problem& p) {
 
 // The point, or several points of the one surface ("points", each shaped like "point"); the
 // reader of the first.
-JsonReader read_points(const JsonReader& root, Problem& p, bool single, const std::vector<std::string>& face_names,
-                       const std::vector<std::string>& vertex_names, Names& names) {
+JsonReader read_points(const JsonReader& root, Problem& p, bool single, const KnownNames& face_names,
+                       const KnownNames& vertex_names, Names& names) {
   if (root.has("points")) {
     if (root.has("point")) root.at("points").fail("give \"point\" or \"points\", not both");
     const JsonReader list = root.at("points");
@@ -889,9 +922,9 @@ Problem parse_problem(const json& document, const std::string& file) {
   if (!single && gives_intensities(root)) settle_lighting(root, p);
   // Given intensities lit by nothing need no polygon; flat shading would.
   const bool faces = !single && (p.lit || root.has("faces"));
-  const std::vector<std::string> face_names = faces ? read_faces(root, p, names) : std::vector<std::string>{};
-  const std::vector<std::string> vertex_names =
-      single ? std::vector<std::string>{} : read_vertices(root, p, face_names, names);
+  const KnownNames face_names = faces ? read_faces(root, p, names) : KnownNames{};
+  const KnownNames vertex_names = single ? KnownNames{} : read_vertices(root, p, face_names, names);
+  p.index_names();
   take_corner_positions(root, p, vertex_names);
   if (p.lit) {
     read_illumination(root, p);

@@ -6,6 +6,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "math/value.h"
@@ -150,6 +151,10 @@ struct Problem {
 
   const Face& face(const std::string& name) const;
   const Vertex& vertex(const std::string& name) const;
+  // Where each face and vertex is, by name, for face() and vertex(): a mesh looks them up by
+  // the thousand. index_names() makes it (load_problem does); without it they search.
+  std::unordered_map<std::string, size_t> face_at, vertex_at;
+  void index_names();
   // Whether the problem asks for the light at a single point with a given normal: no
   // faces, no vertices, no techniques, and Technique::Lighting alone.
   bool single_point() const { return point.normal.has_value(); }
