@@ -87,7 +87,7 @@ TEST_CASE("Errors inside a point of points point into it", "[points]") {
         "screen");
 }
 
-TEST_CASE("At most 10,000 points are read", "[points][limits]") {
+TEST_CASE("At most 1,000 points are read", "[points][limits]") {
   json j = two_points();
   json many = json::array();
   for (size_t i = 0; i <= kMaxPoints; ++i) {
@@ -97,7 +97,10 @@ TEST_CASE("At most 10,000 points are read", "[points][limits]") {
                     {"edge_names", {"Q" + std::to_string(i), "R" + std::to_string(i)}}});
   }
   j["points"] = many;
-  CHECK(parse_error(j) == "t.json: /points: 10001 points; at most 10000 are read");
+  CHECK(parse_error(j) == "t.json: /points: 1001 points; at most 1000 are read");
+  many.erase(many.end() - 1);
+  j["points"] = many;
+  CHECK(parse_error(j) == "");
 }
 
 TEST_CASE("Work the points share is derived once, and each point's own steps name it", "[points]") {

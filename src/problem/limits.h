@@ -20,8 +20,10 @@ inline constexpr size_t kMaxCorners = 64;
 // Each is printed and worked (Newell's method), and marking works the derivation again for
 // every mistake it looks for; a file of more is refused as it is read, before that work.
 inline constexpr size_t kMaxCornersInAll = 30000;
-// The points of one problem ("points"): a lecturer's table of points fits in 10,000.
-inline constexpr size_t kMaxPoints = 10000;
+// The points of one problem ("points"): a lecturer's table of points fits in 1,000. Each
+// point is some sixty steps, and marking works them again for every mistake it looks for:
+// 1,000 points mark in a second or so, 10,000 took half a minute and 3 GB.
+inline constexpr size_t kMaxPoints = 1000;
 
 // The entries of an answer file: a derivation has some hundred steps at most, and every
 // entry, known or not, becomes a line of the report; 100,000 such lines are a few MB.
