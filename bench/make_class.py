@@ -12,7 +12,8 @@ shadestep. Each student, at random:
     every later step worked correctly from the slip;
   - a slip in one step alone, the rest right.
 Most hand in every step; some only a subset, some only the final answers (by the aliases
-"flat", "gouraud", "phong", "lighting"), a few an id with a typo. One in 500 files is broken
+"flat", "gouraud", "phong", "lighting", or by their ids, gouraud.I_G, when the problem has
+several points), a few an id with a typo. One in 500 files is broken
 (a vector given as a number), which the gradebook reports as not marked.
 """
 import json
@@ -56,11 +57,31 @@ def rounded(x, places):
 
 
 def slips(r):
-    """Ways a number goes wrong: a few tenths off, the sign, a factor, a digit dropped."""
+    """Ways a number goes wrong: a few tenths off, the sign, a factor, a digit dropped.
+
+    The slip is drawn once per value: with several points the reference works a shared step
+    (gouraud.I_A) again for each point, and the student's one slip there is the same each time."""
     def each(f):
         return lambda v: [f(x) for x in v] if isinstance(v, list) else f(v)
-    return r.choice([each(lambda x: x + r.choice([-0.3, 0.2, 0.5])), each(lambda x: -x),
+    slip = r.choice([each(lambda x: x + r.choice([-0.3, 0.2, 0.5])), each(lambda x: -x),
                      each(lambda x: 1.25 * x), each(lambda x: x / 10)])
+    drawn = {}
+
+    def once(v):
+        if repr(v) not in drawn:
+            drawn[repr(v)] = slip(v)
+        return drawn[repr(v)]
+    return once
+
+
+def final_answers(spec, key):
+    """What a student hands in for the final answers, each with the step id it stands for.
+
+    One point: the bare aliases ("gouraud" for gouraud.I_P). Several ("points"): the aliases
+    name no point, so the final answers are handed in by their ids (gouraud.I_G, gouraud.I_P)."""
+    if "point" in spec:
+        return {t: t + ".I_" + spec["point"]["name"] for t in key["results"]}
+    return {f"{t}.I_{p}": f"{t}.I_{p}" for t, by_point in key["results"].items() for p in by_point}
 
 
 def main():
@@ -72,7 +93,7 @@ def main():
     K = spec.get("precision", {}).get("decimals", 2)
     key = solve(spec)
     ids = list(key["steps"])
-    finals = {t: ("lighting.I_" if t == "lighting" else t + ".I_") + spec["point"]["name"] for t in key["results"]}
+    finals = final_answers(spec, key)
     by_hand = solve(spec, carry="displayed", decimals=K)
     mistaken = {}
     for m in shading_reference.MISTAKES:

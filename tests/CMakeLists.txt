@@ -162,6 +162,16 @@ add_test(NAME vary.end-to-end COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/var
 # blanks, and a 30-row spreadsheet of answers marked as the same answers in JSON are.
 add_test(NAME course.end-to-end COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/course_check.py $<TARGET_FILE:shadestep>)
 
+# A lecturer's class (bench/make_class.py: right, rounded by hand, named mistakes, errors
+# carried forward) generated and marked into one gradebook, for every problem: one point or
+# several (rogers-centroid-and-a-point), lit or given intensities, a colour or a grey.
+foreach(problem ${PROBLEMS})
+  get_filename_component(name ${problem} NAME_WE)
+  add_test(NAME make-class.${name}
+    COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/make_class_check.py $<TARGET_FILE:shadestep> ${PROJECT_SOURCE_DIR}
+            ${problem} 300)
+endforeach()
+
 # The executable is static (CMakeLists.txt, SHADESTEP_STATIC): it needs no shared library.
 if(SHADESTEP_STATIC)
   add_test(NAME static-executable
