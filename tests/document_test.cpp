@@ -155,7 +155,8 @@ TEST_CASE("Given intensities: the statement gives them, and nothing of a light o
         "A at $(1, 1)$, B at $(5, 1)$ and C at $(2, 9)$, and P is at $(3, 5)$. Calculate the intensity at P by Gouraud "
         "shading, to 2 decimal places.");
   // The Gouraud section says that nothing is lit.
-  CHECK(shading_intro(p, Technique::Gouraud).find("the illumination model is applied nowhere") != std::string::npos);
+  CHECK(shading_intro(p, Technique::Gouraud).find("so Gouraud shading applies the illumination model nowhere") !=
+        std::string::npos);
 }
 
 TEST_CASE("A face that names its vertices is described by their names", "[document]") {

@@ -188,3 +188,46 @@ TEST_CASE("A zero colour prints as (0, 0, 0) wherever it is written", "[document
   // A colour rounded to 0 in every channel is not exactly 0, and shows its places.
   CHECK(d.display(Value::colour({1e-6, 0, 0})) == "(0.00, 0.00, 0.00)");
 }
+
+TEST_CASE("Intensities given at the vertices: no word of lighting the vertices or of their normals", "[documents]") {
+  // Both published exercises that give the vertices' intensities, and a colour placed by barycentric weights.
+  const TempDir dir;
+  const std::string given_colour = dir.write("given-colour.json", R"({
+    "title": "Three colours", "techniques": ["gouraud"],
+    "vertices": [{"name": "A", "intensity": [1, 0, 0]}, {"name": "B", "intensity": [0, 1, 0]},
+                 {"name": "C", "intensity": [0, 0, 1]}],
+    "point": {"name": "P", "barycentric": {"A": 0.2, "B": 0.3, "C": 0.5}}})");
+  for (const std::string& problem : {source_path("problems/rasterized-triangle-intensities.json"),
+                                     source_path("problems/direct3d-red-midpoint.json"), given_colour}) {
+    INFO(problem);
+    const CliResult r = run({"solve", problem});
+    REQUIRE(r.status == 0);
+    // Nothing is lit: no normal, no averaging, no illumination model applied at the vertices.
+    for (const char* word : {"normal", "averag", "applied only at the vertices", "lit ", "light"}) {
+      INFO(word);
+      CHECK(r.out.find(word) == std::string::npos);
+    }
+    CHECK(r.out.find("Here the problem gives them, so Gouraud shading applies the illumination model nowhere.") !=
+          std::string::npos);
+    // The remark says what interpolation alone does.
+    CHECK(r.out.find("*Remark.* Gouraud shading removes the jumps at the edges, but Mach bands remain where the rate "
+                     "of change of the intensity jumps from one polygon to the next. Inside a polygon the interpolated "
+                     "intensity lies between the least and the greatest given at its vertices: nothing between the "
+                     "vertices is brighter than the brightest of them.") != std::string::npos);
+  }
+  // Flat shading asked beside them lights P's polygon: the Gouraud section says only that it lights nothing.
+  json flat = json::parse(R"({
+    "title": "Flat beside given intensities", "techniques": ["flat", "gouraud"],
+    "faces": [{"name": "1", "plane": [0, 0, 1, -2]}],
+    "vertices": [{"name": "A", "intensity": 5}, {"name": "B", "intensity": 9}, {"name": "C", "intensity": 14}],
+    "lights": [{"direction": [0, 0, 1], "intensity": 10}], "ambient": 1, "viewer": [0, 0, 1],
+    "material": {"ka": 0.1, "kd": 0.5, "ks": 0.4, "n": 3},
+    "point": {"name": "P", "face": "1", "barycentric": {"A": 0.2, "B": 0.3, "C": 0.5}}})");
+  const std::string both = markdown_of(flat);
+  CHECK(both.find("The illumination model gives the intensity of polygon 1") != std::string::npos);  // flat lights it
+  CHECK(both.find("the illumination model is applied nowhere") == std::string::npos);
+  CHECK(both.find("so Gouraud shading applies the illumination model nowhere") != std::string::npos);
+  // A lit problem keeps the notes' remark on the vertices' normals.
+  CHECK(markdown_of(simple_problem()).find("Where averaging gives several vertices the same normal") !=
+        std::string::npos);
+}

@@ -106,7 +106,7 @@ TemplateData document_data(const Problem& p, const Derivation& d, const TextForm
     put(section, "technique", text(name));
     put(section, "heading", text(f.text(heading)));
     put(section, "intro", text(f.text(point ? lighting_intro(p) : shading_intro(p, t))));
-    if (!point) put(section, "drawback", text(f.text(info.drawback)));  // a template skips it when absent
+    if (!point) put(section, "drawback", text(f.text(shading_drawback(p, t))));  // a template skips it when absent
     TemplateData& steps = put(section, "steps", TemplateData::list());
     number = 0;
     for (const auto& s : d.steps()) {
