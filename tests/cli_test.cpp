@@ -246,6 +246,32 @@ TEST_CASE("solve --figures with LaTeX writes each figure's SVG and draws it in T
   CHECK(read(dir.file("keys/rogers-surface.tex")) == read(tex));
 }
 
+TEST_CASE("solve --figures of barycentric points: the triangle and G, no scan line in the figure or its words",
+          "[cli]") {
+  // G the centroid, then P = 0.2 A + 0.3 B + 0.5 C: each found in one step, with no Q, R or scan line.
+  TempDir dir;
+  const std::string problem = source_path("problems/rogers-centroid-and-a-point.json");
+  REQUIRE(run({"solve", problem, "--figures", dir.file("figs"), "-o", dir.file("x.md")}).status == 0);
+  const std::string md = read(dir.file("x.md"));
+  CHECK(md.find("![Polygon 3 with its vertices and G marked](figs/rogers-centroid-and-a-point.svg)") !=
+        std::string::npos);
+  CHECK(md.find("The figure shows G, the first of the points; Given places the others.") != std::string::npos);
+  const std::string svg = read(dir.file("figs/rogers-centroid-and-a-point.svg"));
+  CHECK(svg.find("stroke-dasharray") == std::string::npos);
+  for (const char* name : {">A</text>", ">B</text>", ">C</text>", ">G</text>"})
+    CHECK(svg.find(name) != std::string::npos);
+  CHECK(svg.find(">Q1</text>") == std::string::npos);
+  // LaTeX draws the same in TikZ, and Moodle's figure says the same in its alternative text.
+  const std::string tex = run({"solve", problem, "--format", "tex"}).out;
+  CHECK(tex.find("\\begin{tikzpicture}") != std::string::npos);
+  CHECK(tex.find("\\draw[dashed]") == std::string::npos);
+  CHECK(run({"solve", problem, "--format", "moodle"}).out.find("alt=\"Polygon 3 with its vertices and G marked\"") !=
+        std::string::npos);
+  // A first point on its scan line is still said to be on it.
+  CHECK(run({"solve", kRogers, "--format", "moodle"})
+            .out.find("alt=\"Polygon 3 with the scan line through Q, P and R\"") != std::string::npos);
+}
+
 TEST_CASE("solve -o FILE.pdf --figures typesets the PDF and writes the SVG beside", "[cli][pdf]") {
   TempDir dir;
   const CliResult r = run({"solve", kRogers, "--figures", dir.file("figs"), "-o", dir.file("x.pdf")});

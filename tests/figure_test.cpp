@@ -248,3 +248,88 @@ TEST_CASE("A triangle on the screen is drawn to scale as the screen has it", "[f
   CHECK(f.Q.y == Approx(f.P.y));
   CHECK(f.R.y == Approx(f.P.y));
 }
+
+namespace {
+
+size_t occurrences(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+
+// A triangle whose point is placed by barycentric weights α, β, γ (the weights of A, B, C).
+Problem barycentric_problem(double alpha, double beta, double gamma) {
+  auto doc = nlohmann::json::parse(R"({
+    "title": "t", "faces": [{"name": "1", "normal": [0, 0, 1]}],
+    "vertices": [{"name": "A", "faces": ["1"]}, {"name": "B", "faces": ["1"]}, {"name": "C", "faces": ["1"]}],
+    "lights": [{"direction": [0, 0, 1], "intensity": 1}], "ambient": 1, "viewer": [0, 0, 1],
+    "material": {"ka": 0.1, "kd": 0.1, "ks": 0.1, "n": 1},
+    "point": {"name": "P", "face": "1", "barycentric": {}}})");
+  doc["point"]["barycentric"] = {{"A", alpha}, {"B", beta}, {"C", gamma}};
+  return parse_problem(doc, "t.json");
+}
+
+}  // namespace
+
+TEST_CASE("A point placed by barycentric weights is drawn in its triangle, with no Q, R or scan line", "[figure]") {
+  // P = 0.2 A + 0.3 B + 0.5 C: the solution finds I_P in one step, so the figure has the
+  // triangle, its three vertices named, and P.
+  const Problem p = barycentric_problem(0.2, 0.3, 0.5);
+  const FigureLayout f = figure_layout(p);
+  CHECK_FALSE(f.scan_line);
+  REQUIRE(f.outline.size() == 3);
+  const auto &A = vertex(f, "A"), &B = vertex(f, "B"), &C = vertex(f, "C");
+  CHECK(f.P.x == Approx(0.2 * A.x + 0.3 * B.x + 0.5 * C.x).margin(1e-12));
+  CHECK(f.P.y == Approx(0.2 * A.y + 0.3 * B.y + 0.5 * C.y).margin(1e-12));
+  // The labels: the vertices in the outline's order, then P; none for Q or R.
+  Names expected;
+  for (const auto& v : f.outline) expected.push_back({v.name});
+  expected.push_back({"P"});
+  CHECK(label_names(f) == expected);
+  for (const auto& l : f.labels) {  // and no label on a dot or a vertex
+    for (const auto& v : f.outline) CHECK(distance_to_label(v, l) > 0.06);
+    CHECK(distance_to_label(f.P, l) > 0.06);
+  }
+
+  const std::string tikz = figure_tikz(f);
+  CHECK(tikz.find("\\draw[dashed]") == std::string::npos);
+  CHECK(occurrences(tikz, "circle (1.5pt)") == 1);  // P's dot alone
+  CHECK(occurrences(tikz, "\\node at") == 4);
+  for (const char* name : {"{$A$}", "{$B$}", "{$C$}", "{$P$}"}) CHECK(tikz.find(name) != std::string::npos);
+  CHECK(tikz.find("{$Q$}") == std::string::npos);
+  CHECK(tikz.find("{$R$}") == std::string::npos);
+
+  const std::string svg = figure_svg(f);
+  CHECK(svg.find("stroke-dasharray") == std::string::npos);
+  CHECK(svg.find("<line") == std::string::npos);
+  CHECK(occurrences(svg, "<circle") == 1);
+  CHECK(occurrences(svg, "</text>") == 4);
+  for (const char* name : {">A</text>", ">B</text>", ">C</text>", ">P</text>"})
+    CHECK(svg.find(name) != std::string::npos);
+
+  CHECK(figure_description(p) == "Polygon 1 with its vertices and P marked");
+}
+
+TEST_CASE("The centroid is drawn at the triangle's centroid, and a weight of 1 puts P on its vertex", "[figure]") {
+  // The CGSE exercise: G the centroid of triangle AOB.
+  const Problem cgse = load_problem(SHADESTEP_SOURCE_DIR "/problems/cgse-gouraud-centre.json");
+  const FigureLayout f = figure_layout(cgse);
+  CHECK_FALSE(f.scan_line);
+  REQUIRE(f.outline.size() == 3);
+  const double cx = (f.outline[0].x + f.outline[1].x + f.outline[2].x) / 3;
+  const double cy = (f.outline[0].y + f.outline[1].y + f.outline[2].y) / 3;
+  CHECK(f.P.x == Approx(cx).margin(1e-12));
+  CHECK(f.P.y == Approx(cy).margin(1e-12));
+  CHECK(label_names(f) == Names{{f.outline[0].name}, {f.outline[1].name}, {f.outline[2].name}, {"G"}});
+  CHECK(figure_tikz(f).find("\\draw[dashed]") == std::string::npos);
+  CHECK(figure_description(cgse) == "Polygon AOB with its vertices and G marked");
+  // P = B: one label, "P = B" where B's would be, and no Q or R in it.
+  const FigureLayout at_b = figure_layout(barycentric_problem(0, 1, 0));
+  CHECK(label_names(at_b) == Names{{"P", "B"}, {"A"}, {"C"}});
+}
+
+TEST_CASE("A point on its scan line is described by it", "[figure]") {
+  const Problem rogers = load_problem(SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json");
+  CHECK(figure_description(rogers) == "Polygon 3 with the scan line through Q, P and R");
+  CHECK(figure_layout(rogers).scan_line);
+}

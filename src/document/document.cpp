@@ -66,10 +66,12 @@ TemplateData point_results(const Problem& p, const Derivation& d, const TextForm
   return table;
 }
 
-// The figure draws one scan line: with several points, that of the first, and it says so.
+// The figure draws one point: with several, the first (on its scan line, unless barycentric
+// weights place it, which need none), and it says so.
 std::string figure_note(const Problem& p) {
   if (p.points.size() < 2) return "";
-  return "The figure shows " + p.point.name + ", the first of the points, on its scan line; Given places the others.";
+  const char* where = p.point.placement == Placement::Barycentric ? "" : ", on its scan line";
+  return "The figure shows " + p.point.name + ", the first of the points" + where + "; Given places the others.";
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ std::vector<FigureLabel> place_labels(const FigureLayout& f, const std::vector<L
   std::vector<std::pair<FigurePoint, FigurePoint>> segments;
   for (size_t i = 0; i + 1 < f.outline.size(); ++i) segments.emplace_back(f.outline[i], f.outline[i + 1]);
   if (f.outline.size() > 2) segments.emplace_back(f.outline.back(), f.outline.front());
-  segments.emplace_back(at("", f.scan_x0, f.scan_y0), at("", f.scan_x1, f.scan_y1));
+  if (f.scan_line) segments.emplace_back(at("", f.scan_x0, f.scan_y0), at("", f.scan_x1, f.scan_y1));
 
   std::vector<FigureLabel> placed;
   for (const auto& g : groups) {
@@ -234,18 +234,29 @@ void lay_out_schematic(const Problem& p, FigureLayout& f) {
   }
 }
 
+// The points the figure marks with a dot: Q, R and P, or P alone.
+std::vector<const FigurePoint*> dots(const FigureLayout& f) {
+  if (f.scan_line) return {&f.Q, &f.R, &f.P};
+  return {&f.P};
+}
+
 }  // namespace
 
 FigureLayout figure_layout(const Problem& p) {
   if (!has_figure(p)) throw std::logic_error("a single point has no polygon to draw");
   FigureLayout f;
   if (!lay_out_to_scale(p, f)) lay_out_schematic(p, f);
+  // Barycentric weights: the parser's Q and R (on AB and AC at β + γ, QP/QR = γ/(β + γ)) put P
+  // at αA + βB + γC, but the solution uses neither, so neither is drawn.
   f.P = between(p.point.name, f.Q, f.R, p.point.span_ratio);
+  f.scan_line = p.point.placement != Placement::Barycentric;
 
-  const double dx = f.R.x - f.Q.x, dy = f.R.y - f.Q.y, len = std::hypot(dx, dy);
-  const double ux = len > 0 ? dx / len : 1, uy = len > 0 ? dy / len : 0;
-  f.scan_x0 = f.Q.x - kOverhang * ux, f.scan_y0 = f.Q.y - kOverhang * uy;
-  f.scan_x1 = f.R.x + kOverhang * ux, f.scan_y1 = f.R.y + kOverhang * uy;
+  if (f.scan_line) {
+    const double dx = f.R.x - f.Q.x, dy = f.R.y - f.Q.y, len = std::hypot(dx, dy);
+    const double ux = len > 0 ? dx / len : 1, uy = len > 0 ? dy / len : 0;
+    f.scan_x0 = f.Q.x - kOverhang * ux, f.scan_y0 = f.Q.y - kOverhang * uy;
+    f.scan_x1 = f.R.x + kOverhang * ux, f.scan_y1 = f.R.y + kOverhang * uy;
+  }
 
   // Vertices labelled away from the middle of the polygon; Q and R above the scan line,
   // clear of the dashes; P above it.
@@ -256,11 +267,20 @@ FigureLayout figure_layout(const Problem& p) {
     const double len_v = std::hypot(v.x - cx, v.y - cy);
     points.push_back({&v, 3, len_v > 0 ? v.x - cx : 0, len_v > 0 ? v.y - cy : 1});
   }
-  points.push_back({&f.Q, 1, -0.6, 1});
-  points.push_back({&f.R, 2, 0.6, 1});
+  if (f.scan_line) {
+    points.push_back({&f.Q, 1, -0.6, 1});
+    points.push_back({&f.R, 2, 0.6, 1});
+  }
   points.push_back({&f.P, 0, 0, 1});
   f.labels = place_labels(f, points);
   return f;
+}
+
+std::string figure_description(const Problem& p) {
+  const SamplePoint& P = p.point;
+  const std::string polygon = P.face.empty() ? "The triangle" : "Polygon " + P.face;
+  if (P.placement == Placement::Barycentric) return polygon + " with its vertices and " + P.name + " marked";
+  return polygon + " with the scan line through " + P.edges[0].name + ", " + P.name + " and " + P.edges[1].name;
 }
 
 std::string figure_tikz(const FigureLayout& f) {
@@ -268,8 +288,8 @@ std::string figure_tikz(const FigureLayout& f) {
   std::string s = "\\begin{center}\n\\begin{tikzpicture}\n  \\draw[thick] ";
   for (size_t i = 0; i < f.outline.size(); ++i) s += (i ? " -- " : "") + xy(f.outline[i].x, f.outline[i].y);
   s += f.outline.size() > 2 ? " -- cycle;\n" : ";\n";
-  s += "  \\draw[dashed] " + xy(f.scan_x0, f.scan_y0) + " -- " + xy(f.scan_x1, f.scan_y1) + ";\n";
-  for (const FigurePoint* p : {&f.Q, &f.R, &f.P}) s += "  \\fill " + xy(p->x, p->y) + " circle (1.5pt);\n";
+  if (f.scan_line) s += "  \\draw[dashed] " + xy(f.scan_x0, f.scan_y0) + " -- " + xy(f.scan_x1, f.scan_y1) + ";\n";
+  for (const FigurePoint* p : dots(f)) s += "  \\fill " + xy(p->x, p->y) + " circle (1.5pt);\n";
   for (const auto& l : f.labels) {
     std::string names;
     for (const auto& name : l.names) names += (names.empty() ? "" : " = ") + latex_name(name);
@@ -280,11 +300,11 @@ std::string figure_tikz(const FigureLayout& f) {
 
 std::string figure_svg(const FigureLayout& f) {
   constexpr double kScale = 40, kMargin = 12;  // pixels per cm, pixels around the drawing and its labels
-  double x0 = f.scan_x0, x1 = f.scan_x0, y0 = f.scan_y0, y1 = f.scan_y0;
+  double x0 = f.outline.front().x, x1 = x0, y0 = f.outline.front().y, y1 = y0;
   auto extend = [&](double x, double y) {
     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
   };
-  extend(f.scan_x1, f.scan_y1);
+  if (f.scan_line) extend(f.scan_x0, f.scan_y0), extend(f.scan_x1, f.scan_y1);
   for (const auto& v : f.outline) extend(v.x, v.y);
   for (const auto& l : f.labels)
     extend(l.x - l.width / 2, l.y - l.height / 2), extend(l.x + l.width / 2, l.y + l.height / 2);
@@ -301,10 +321,13 @@ std::string figure_svg(const FigureLayout& f) {
   for (size_t i = 0; i < f.outline.size(); ++i)
     s += fmt::format("{}{:.1f},{:.1f}", i ? " " : "", X(f.outline[i].x), Y(f.outline[i].y));
   s += "\"/>\n";
-  s += fmt::format(
-      "  <line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"black\" stroke-dasharray=\"6 4\"/>\n",
-      X(f.scan_x0), Y(f.scan_y0), X(f.scan_x1), Y(f.scan_y1));
-  for (const FigurePoint* p : {&f.Q, &f.R, &f.P}) {
+  if (f.scan_line) {
+    s += fmt::format(
+        "  <line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"black\" stroke-dasharray=\"6 "
+        "4\"/>\n",
+        X(f.scan_x0), Y(f.scan_y0), X(f.scan_x1), Y(f.scan_y1));
+  }
+  for (const FigurePoint* p : dots(f)) {
     s += fmt::format("  <circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"black\"/>\n", X(p->x), Y(p->y));
   }
   for (const auto& l : f.labels) {

@@ -1,5 +1,7 @@
 // The figure of the polygon on which P lies: its vertices at the ends of the two edges,
-// the edge points Q and R at their ratios, P on QR at its ratio, the scan line dashed.
+// the edge points Q and R at their ratios, P on QR at its ratio, the scan line dashed. A point
+// placed by barycentric weights (or the centroid) is found in one step, P = αA + βB + γC, with
+// no Q, R or scan line: its figure is the triangle, its vertices labelled, and P marked.
 // When the problem places the polygon (positions, or the triangle on the screen) it is drawn
 // to scale; with ratios only the layout is schematic, but every ratio in it is the problem's.
 #pragma once
@@ -28,6 +30,7 @@ struct FigureLabel {
 struct FigureLayout {
   std::vector<FigurePoint> outline;  // the polygon's vertices, in order around it
   FigurePoint Q, R, P;               // the edge points and the shaded point
+  bool scan_line = true;             // Q, R and the scan line drawn; false for barycentric weights
   double scan_x0 = 0, scan_x1 = 0;   // the dashed scan line runs from (scan_x0, Q.y) …
   double scan_y0 = 0, scan_y1 = 0;   // … to (scan_x1, R.y): through Q and R, a little beyond
   std::vector<FigureLabel> labels;   // one per distinct position; none overlaps another or a point
@@ -43,6 +46,10 @@ inline bool has_figure(const Problem& p) { return !p.single_point(); }
 // two vertices placed so that QR is horizontal, as a scan line is; when they share none (AB
 // and CD) it is the quadrilateral A B D C.
 FigureLayout figure_layout(const Problem& p);
+
+// What the figure shows, in words (its alternative text), plain: "Polygon 3 with the scan line
+// through Q, P and R", or for barycentric weights "Polygon 3 with its vertices and P marked".
+std::string figure_description(const Problem& p);
 
 // The figure as a TikZ picture (inside a center environment), every name through latex_name.
 std::string figure_tikz(const FigureLayout& f);

@@ -2,6 +2,7 @@
 
 #include "problem/technique_info.h"
 #include "render/document_writer.h"
+#include "render/figure.h"
 #include "render/render_latex.h"
 #include "text/markdown.h"
 
@@ -39,10 +40,7 @@ std::string link_target(const std::string& path) {
 }  // namespace
 
 std::string markdown_figure(const Problem& p, const std::string& path) {
-  const std::string polygon = p.point.face.empty() ? "The triangle" : "Polygon " + markdown_escape(p.point.face);
-  return "![" + polygon + " with the scan line through " + markdown_escape(p.point.edges[0].name) + ", " +
-         markdown_escape(p.point.name) + " and " + markdown_escape(p.point.edges[1].name) + "](" + link_target(path) +
-         ")";
+  return "![" + markdown_escape(figure_description(p)) + "](" + link_target(path) + ")";
 }
 
 std::string markdown_pictures(const Pictures& pics, const std::vector<std::string>& paths, int decimals) {

@@ -101,9 +101,7 @@ std::string question_text(const MoodleQuestion& q, const TemplateData& doc, bool
   }
   out += "<p>" + cloze_text(doc.get("statement")->string_value()) + "</p>\n";
   if (figure) {
-    const SamplePoint& P = q.problem->point;
-    const std::string alt =
-        "The polygon with the scan line through " + P.edges[0].name + ", " + P.name + " and " + P.edges[1].name;
+    const std::string alt = figure_description(*q.problem);
     out += "<p><img src=\"@@PLUGINFILE@@/figure.svg\" alt=\"" + cloze_text(html_escape(alt)) + "\" /></p>\n";
   }
   if (!q.instructions.empty()) out += "<p>" + cloze_text(rich_html(q.instructions)) + "</p>\n";
