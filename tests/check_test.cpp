@@ -948,3 +948,63 @@ TEST_CASE("The marking report's table fits a page: vectors and colours are writt
                     "$[-3.2500, -3.2500]\\hat{i} + [5.6290, 5.6300]\\hat{j} + [17.5000, 17.5000]\\hat{k}$.") !=
         std::string::npos);
 }
+
+namespace {
+
+// A variant of Rogers' example (examples/vary/rogers-surface.json, seed 3, student 027): a
+// light of 11, the eye towards (0, 1, 2), k_d = 0.25, k_s = 0.5 and n = 6. With n = 6 the
+// rounding of R·V to 2 places moves I_P far: the reference (tests/reference) gives, for
+// gouraud.I_P, the key 6.984, swapped weights 7.136 exactly and 7.33 with every step rounded
+// to 2 places (I_Q = 7.23, I_R = 7.43).
+Problem rogers_variant(const nlohmann::json& checking = nullptr) {
+  std::ifstream in(SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json");
+  nlohmann::json doc = nlohmann::json::parse(in);
+  for (const char* key : {"statement", "conventions", "attenuation"}) doc.erase(key);
+  doc["lights"][0]["intensity"] = 11;
+  doc["viewer"] = {0, 1, 2};
+  doc["material"] = {{"ka", 0.15}, {"kd", 0.25}, {"ks", 0.5}, {"n", 6}};
+  if (!checking.is_null()) doc["checking"] = checking;
+  return parse_problem(doc, "variant.json");
+}
+
+}  // namespace
+
+TEST_CASE("A mistake named far from the value it works out says the range it reaches", "[check][mistakes]") {
+  const std::string prefix =
+      "You interchanged the weights of the two ends in the interpolation of $I_{Q}$, $I_{R}$ and $I_{P}$: each end got "
+      "the weight that belongs to the other. Worked that way, $I_{P} = 7.14$, ";
+  // 7.33, the swapped chain rounded by hand, is 0.19 from 7.136: the message says the range
+  // that reaches it, from the exact chain's 7.136 (or a little below, by rounding inside the
+  // formulas) to the hand's 7.33.
+  const Marker m(rogers_variant());
+  const Report r = mark(m, R"({"answers": {"gouraud.I_P": 7.33}})");
+  const Verdict& v = verdict(r, "gouraud.I_P");
+  CHECK(v.mistakes() == std::vector<Mistake>{Mistake::SwappedWeights});
+  const std::string message = plain_message(r, "gouraud.I_P");
+  INFO(message);
+  CHECK(message.rfind(prefix, 0) == 0);
+  const std::regex reach(R"(, and rounding every intermediate value to 2 decimal places can give anything in )"
+                         R"(\$\[([0-9.]+), ([0-9.]+)\]\$; the right value is 6\.98\.$)");
+  std::smatch ends;
+  REQUIRE(std::regex_search(message, ends, reach));
+  const double lo = std::stod(ends[1].str()), hi = std::stod(ends[2].str());
+  CHECK(lo <= 7.14);  // the exact chain's 7.136, printed to 2 places
+  CHECK(lo >= 7.03);  // within 0.1 of it: the range is not the key's
+  CHECK(hi == 7.33);  // the hand's
+  // A quiz gives the same message to every number in the range (moodle_bank.cpp).
+  bool quiz = false;
+  for (const auto& mv : m.mistaken_values("gouraud.I_P")) {
+    if (mv.mistake == Mistake::SwappedWeights) quiz = rich_to_plain(mv.message) == message;
+  }
+  CHECK(quiz);
+
+  // Another tolerance: abs:0.2 names swapped weights within 7.136 ± 0.2, [6.94, 7.34], said as such.
+  const Marker abs(rogers_variant({{"tolerance", "abs:0.2"}}));
+  CHECK(plain_message(mark(abs, R"({"answers": {"gouraud.I_P": 7.33}})"), "gouraud.I_P") ==
+        prefix + "and within the tolerance anything in $[6.94, 7.34]$; the right value is 6.98.");
+  // Where the range stays within 0.1 of the value worked, the value alone is said: abs:0.05.
+  const Marker near(rogers_variant({{"tolerance", "abs:0.05"}}));
+  CHECK(plain_message(mark(near, R"({"answers": {"gouraud.I_P": 7.17}})"), "gouraud.I_P") ==
+        "You interchanged the weights of the two ends in the interpolation of $I_{Q}$, $I_{R}$ and $I_{P}$: each end "
+        "got the weight that belongs to the other. Worked that way, $I_{P} = 7.14$; the right value is 6.98.");
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "check/render_check.h"
 #include "derive/scanlines.h"
 #include "derive/solver.h"
 #include "problem/error.h"
@@ -435,12 +436,38 @@ std::string Marker::mistake_message(const Worked& w, const std::string& id) cons
   while (places <= 12 && key_.display(w.value(wrong), places) == key_.display(right, places)) ++places;
   if (places > 12) places = key_.decimals();
   const std::string worked =
-      fmt::format("Worked that way, {}; the right value is {}.",
+      fmt::format("Worked that way, {}{}; the right value is {}.",
                   math(key_.quantity(*key_.find(id)).symbol + " = " + key_.display(w.value(wrong), places)),
-                  key_.display(right, places));
+                  mistake_reach(w, id, w.value(wrong)), key_.display(right, places));
   if (w.also == Mistake::None) return explain_mistake(w.mistake, key_, w.d(), wrong, &w.main.n.carried) + " " + worked;
   return fmt::format("You made two mistakes together: you {}, and you {}. {}", mistake_summary(w.mistake),
                      mistake_summary(w.also), worked);
+}
+
+// ", and rounding every intermediate value to 2 decimal places can give anything in [7.13,
+// 7.33]": the range within which the mistake is named, when it reaches further from the value
+// worked than a unit of the place before the problem's last (0.1 at 2 places: rounding at the
+// tolerance's places often moves a value by a few units of the last, rarely by more). A value
+// the mistake is named for lies in that range, so the message never quotes only a number far
+// from the student's (7.33 named by swapped weights worked as 7.136, the hand's rounding of
+// (R·V)^6 reaching 7.33). The message depends on the mistake alone, not on the student's
+// number, so that a quiz's feedback for the whole range (moodle_bank.cpp) is the same message.
+std::string Marker::mistake_reach(const Worked& w, const std::string& id, const Value& value) const {
+  const std::optional<IntervalValue> r = range(w, id);
+  if (!r) return "";
+  const double far = std::pow(10.0, 1 - key_.decimals());
+  bool reaches = false;
+  for (int c = 0; c < r->size(); ++c) {
+    if (!std::isfinite((*r)[c].lo) || !std::isfinite((*r)[c].hi)) return "";
+    reaches = reaches || value[c] - (*r)[c].lo > far || (*r)[c].hi - value[c] > far;
+  }
+  if (!reaches) return "";
+  const std::string in = math(report_parts::range_latex(*r, report_parts::range_decimals(*r, key_.decimals())));
+  if (w.tolerance.mode == Tolerance::Mode::Rounding) {
+    return fmt::format(", and rounding every intermediate value to {} decimal place{} can give anything in {}",
+                       w.tolerance.digits, w.tolerance.digits == 1 ? "" : "s", in);
+  }
+  return ", and within the tolerance anything in " + in;
 }
 
 std::vector<Marker::MistakenValue> Marker::mistaken_values(const std::string& id) const {

@@ -233,6 +233,9 @@ class Marker {
   Ranges all_ranges(const Worked& w) const;
   // What a student whose value of step id is w's is told: the mistake and the right value.
   std::string mistake_message(const Worked& w, const std::string& id) const;
+  // Beside the value w works out for step id, the range within which the mistake is named,
+  // when it reaches far from that value ("" else): see mistake_reach in checker.cpp.
+  std::string mistake_reach(const Worked& w, const std::string& id, const Value& value) const;
   // Whether mk may explain the key's step q for a student who handed in `answer` (by the
   // key's QuantityId): its rewrite changes q's formula, or that of a step q reads that they
   // did not hand in, and no step q is worked from that they handed in and got right is one it
