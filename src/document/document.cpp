@@ -66,10 +66,12 @@ TemplateData point_results(const Problem& p, const Derivation& d, const TextForm
   return table;
 }
 
-// The figure draws one scan line: with several points, that of the first, and it says so.
+// The figure draws one point: with several, the first (on its scan line, unless barycentric
+// weights place it, which need none), and it says so.
 std::string figure_note(const Problem& p) {
   if (p.points.size() < 2) return "";
-  return "The figure shows " + p.point.name + ", the first of the points, on its scan line; Given places the others.";
+  const char* where = p.point.placement == Placement::Barycentric ? "" : ", on its scan line";
+  return "The figure shows " + p.point.name + ", the first of the points" + where + "; Given places the others.";
 }
 
 }  // namespace
@@ -106,7 +108,7 @@ TemplateData document_data(const Problem& p, const Derivation& d, const TextForm
     put(section, "technique", text(name));
     put(section, "heading", text(f.text(heading)));
     put(section, "intro", text(f.text(point ? lighting_intro(p) : shading_intro(p, t))));
-    if (!point) put(section, "drawback", text(f.text(info.drawback)));  // a template skips it when absent
+    if (!point) put(section, "drawback", text(f.text(shading_drawback(p, t))));  // a template skips it when absent
     TemplateData& steps = put(section, "steps", TemplateData::list());
     number = 0;
     for (const auto& s : d.steps()) {
