@@ -89,6 +89,32 @@ TEST_CASE("More than 10,000 faces or vertices are refused", "[limits]") {
   CHECK(parse_error(v) == "t.json: /vertices: 10001 vertices; at most 10000 are read");
 }
 
+TEST_CASE("A mesh's names are found, refused and suggested as an exercise's are", "[limits]") {
+  // Past 32 faces the names are looked up by hash (and a vertex's faces checked for repeats
+  // so): the same answers as the search that an exercise's few get.
+  for (const int count : {5, 200}) {
+    INFO(count << " faces");
+    nlohmann::json j = simple_problem();
+    nlohmann::json all = nlohmann::json::array({"1"});
+    for (int i = 2; i <= count; ++i) {
+      j["faces"].push_back({{"name", "f" + std::to_string(i)}, {"normal", {0, 0, 1}}});
+      all.push_back("f" + std::to_string(i));
+    }
+    for (auto& v : j["vertices"]) v["faces"] = all;
+    j["point"]["face"] = "f" + std::to_string(count);
+    CHECK(parse_error(j) == "");
+    const Problem p = parse_problem(j, "t.json");
+    CHECK(&p.face("f" + std::to_string(count)) == &p.faces.back());
+    CHECK(&p.vertex("C") == &p.vertices.back());
+    nlohmann::json twice = j;
+    twice["vertices"][1]["faces"].push_back("f2");
+    CHECK(parse_error(twice) == "t.json: /vertices/1/faces/" + std::to_string(count) + ": face \"f2\" is listed twice");
+    nlohmann::json unknown = j;
+    unknown["vertices"][2]["faces"][1] = "f0";
+    CHECK(parse_error(unknown).rfind("t.json: /vertices/2/faces/1: no face is named \"f0\" (did you mean \"f", 0) == 0);
+  }
+}
+
 TEST_CASE("A face given by more than 64 corners is refused", "[limits]") {
   nlohmann::json j = simple_problem();
   j["faces"][0] = {{"name", "1"}, {"vertices", polygon(64)}};

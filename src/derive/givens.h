@@ -91,6 +91,7 @@ inline const char* eye_position_symbol() { return "\\mathbf{p}_{\\mathrm{eye}}";
 // Made once per problem: a mesh of thousands of faces asks it of every corner.
 class CornerSymbols {
  public:
+  CornerSymbols() = default;  // for a problem with no such face
   explicit CornerSymbols(const Problem& p)
       : several_(std::count_if(p.faces.begin(), p.faces.end(),
                                [](const Face& g) { return g.given == Face::Given::Vertices; }) > 1) {
@@ -105,7 +106,7 @@ class CornerSymbols {
   }
 
  private:
-  bool several_;
+  bool several_ = false;
   std::map<std::array<double, 3>, const std::string*> at_;  // a position: the first vertex there
 };
 // The distance from a point to a point light: d_P, as Hearn and Baker's f(d) has it, but r_P

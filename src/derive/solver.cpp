@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 #include <string_view>
 
 #include "derive/flat.h"
@@ -57,18 +56,21 @@ QuantityId vertex_position(DerivationBuilder& b, const Problem& p, const Vertex&
 // The faces whose normals a technique reads: flat shading the face of each point, Gouraud
 // and Phong the faces at a vertex the points' edges end at that takes its normal from them.
 // Worked out once: a mesh may have thousands of faces, each at several vertices.
-std::set<std::string_view> faces_whose_normal_is_read(const Problem& p) {
-  std::set<std::string_view> read;
+// Sorted, each once, for binary_search.
+std::vector<std::string_view> faces_whose_normal_is_read(const Problem& p) {
+  std::vector<std::string_view> read;
   for (Technique t : p.techniques) {
     if (t == Technique::Flat) {
-      for (const SamplePoint& s : p.points) read.insert(s.face);
+      for (const SamplePoint& s : p.points) read.push_back(s.face);
     } else if (t == Technique::Gouraud || t == Technique::Phong) {
       for (const auto& name : p.edge_vertices()) {
         const Vertex& v = p.vertex(name);
-        if (!v.normal) read.insert(v.faces.begin(), v.faces.end());
+        if (!v.normal) read.insert(read.end(), v.faces.begin(), v.faces.end());
       }
     }
   }
+  std::sort(read.begin(), read.end());
+  read.erase(std::unique(read.begin(), read.end()), read.end());
   return read;
 }
 
@@ -76,8 +78,12 @@ std::set<std::string_view> faces_whose_normal_is_read(const Problem& p) {
 // reads it), the vertices' own, and a single point's.
 void bind_normals(DerivationBuilder& b, const Problem& p, Givens& g) {
   ExprPool& e = b.e();
-  const std::set<std::string_view> read = faces_whose_normal_is_read(p);
-  const q::CornerSymbols corner_symbol(p);
+  // What only faces given by their corners need, made when there are some.
+  const bool by_corners =
+      std::any_of(p.faces.begin(), p.faces.end(), [](const Face& f) { return f.given == Face::Given::Vertices; });
+  const std::vector<std::string_view> read =
+      by_corners ? faces_whose_normal_is_read(p) : std::vector<std::string_view>{};
+  const q::CornerSymbols corner_symbol = by_corners ? q::CornerSymbols(p) : q::CornerSymbols();
   for (const auto& f : p.faces) {
     const StepId N{Technique::Given, Kind::N, Place::Face, f.name};
     if (f.given != Face::Given::Vertices) {
@@ -88,7 +94,8 @@ void bind_normals(DerivationBuilder& b, const Problem& p, Givens& g) {
               : bind(b, p, N, named_symbol("N", f.name), Value::vector(f.normal), {at + "/0", at + "/1", at + "/2"});
       continue;
     }
-    if (!read.count(f.name)) continue;  // Given lists its corners; nothing is worked from them
+    if (!std::binary_search(read.begin(), read.end(), std::string_view(f.name)))
+      continue;  // Given lists its corners; nothing is worked from them
     // Newell's method: N = Σ P_i × P_(i+1), twice the polygon's vector area.
     std::vector<QuantityId> corners;
     for (size_t i = 0; i < f.corners.size(); ++i) {

@@ -43,10 +43,15 @@ const Face& Problem::face(const std::string& name) const { return named(faces, f
 const Vertex& Problem::vertex(const std::string& name) const { return named(vertices, vertex_at, name, "vertex"); }
 
 void Problem::index_names() {
+  constexpr size_t kFew = 32;  // an exercise's faces and vertices are searched, a mesh's indexed
   face_at.clear();
   vertex_at.clear();
-  for (size_t i = 0; i < faces.size(); ++i) face_at.emplace(faces[i].name, i);
-  for (size_t i = 0; i < vertices.size(); ++i) vertex_at.emplace(vertices[i].name, i);
+  if (faces.size() > kFew) {
+    for (size_t i = 0; i < faces.size(); ++i) face_at.emplace(faces[i].name, i);
+  }
+  if (vertices.size() > kFew) {
+    for (size_t i = 0; i < vertices.size(); ++i) vertex_at.emplace(vertices[i].name, i);
+  }
 }
 
 std::vector<std::string> Problem::edge_vertices(const SamplePoint& s) const {
@@ -140,12 +145,19 @@ class KnownNames {
  public:
   void add(const std::string& name) {
     list_.push_back(name);
-    set_.insert(name);
+    if (!set_.empty()) {
+      set_.insert(name);
+    } else if (list_.size() > kFew) {  // a mesh: from here on, by hash
+      set_.insert(list_.begin(), list_.end());
+    }
   }
-  bool has(const std::string& name) const { return set_.count(name) > 0; }
+  bool has(const std::string& name) const {
+    return set_.empty() ? std::find(list_.begin(), list_.end(), name) != list_.end() : set_.count(name) > 0;
+  }
   const std::vector<std::string>& list() const { return list_; }
 
  private:
+  static constexpr size_t kFew = 32;  // an exercise's faces: searched, nothing more made
   std::vector<std::string> list_;
   std::unordered_set<std::string> set_;
 };
@@ -592,10 +604,11 @@ Vertex read_vertex(const JsonReader& vr, const KnownNames& face_names, Names& na
     v.normal = vr.at("normal").nonzero_vec3();
   } else {
     const JsonReader fs = vr.at("faces");
-    std::unordered_set<std::string> listed;
+    KnownNames listed;
     for (const auto& f : items(fs, 1, "an array of the names of the faces that meet there", kMaxFaces, "faces")) {
       const std::string name = read_reference(f, face_names, "face");
-      if (!listed.insert(name).second) f.fail(fmt::format("face {} is listed twice", quote(name)));
+      if (listed.has(name)) f.fail(fmt::format("face {} is listed twice", quote(name)));
+      listed.add(name);
       v.faces.push_back(name);
     }
   }

@@ -152,7 +152,8 @@ struct Problem {
   const Face& face(const std::string& name) const;
   const Vertex& vertex(const std::string& name) const;
   // Where each face and vertex is, by name, for face() and vertex(): a mesh looks them up by
-  // the thousand. index_names() makes it (load_problem does); without it they search.
+  // the thousand. index_names() makes it for a mesh (load_problem calls it); an exercise's
+  // few, and a problem made without it, are searched.
   std::unordered_map<std::string, size_t> face_at, vertex_at;
   void index_names();
   // Whether the problem asks for the light at a single point with a given normal: no
