@@ -19,8 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRogers = source_path("problems/rogers-surface.json");
-
 // The simple problem (every intensity 9.1) solved once.
 const Derivation& simple() {
   static const Derivation d = solve(parse(simple_problem()));

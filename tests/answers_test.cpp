@@ -18,18 +18,14 @@ using shadestep::testing::read;
 
 namespace {
 
-const std::string kRogers = SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json";
+using shadestep::testing::kRogers;
 
-struct Run {
-  int status;
-  std::string out, err;
-};
+using shadestep::testing::CliResult;
 
-Run check(std::vector<std::string> args) {
-  std::ostringstream out, err;
+// `shadestep check ARGS…`.
+CliResult run_check(std::vector<std::string> args) {
   args.insert(args.begin(), "check");
-  const int status = shadestep::run_cli(args, out, err);
-  return {status, out.str(), err.str()};
+  return shadestep::testing::run(args);
 }
 
 }  // namespace
@@ -38,7 +34,7 @@ TEST_CASE("Hostile answer files get one clear line and status 2", "[answers]") {
   shadestep::testing::TempDir dir;
   auto error_for = [&](const std::string& content) {
     const std::string file = dir.write("a.json", content);
-    const Run r = check({kRogers, file});
+    const CliResult r = run_check({kRogers, file});
     CHECK(r.status == 2);
     CHECK(r.out.empty());
     const std::string prefix = file + ": ";
@@ -68,15 +64,15 @@ TEST_CASE("More than 100,000 answer ids are refused without marking them", "[ans
     return big + "}}";
   };
   const std::string file = dir.write("big.json", answers(500000));  // 6.4 MB: under the input limit
-  const Run r = check({kRogers, file});
+  const CliResult r = run_check({kRogers, file});
   CHECK(r.status == 2);
   CHECK(r.err == file + ": /answers: 500000 answers; at most 100000 are read, and this derivation has 39 steps\n");
   // 100,000 are read: each an unknown step, reported, and the run fails on the missing ones.
-  const Run at_limit = check({kRogers, dir.write("limit.json", answers(100000)), "--format", "json"});
+  const CliResult at_limit = run_check({kRogers, dir.write("limit.json", answers(100000)), "--format", "json"});
   CHECK(at_limit.err == "");
   CHECK(at_limit.status == 1);
   CHECK(nlohmann::json::parse(at_limit.out)["verdicts"].size() == 100000 + 3);
-  CHECK(check({kRogers, dir.write("over.json", answers(100001))}).err ==
+  CHECK(run_check({kRogers, dir.write("over.json", answers(100001))}).err ==
         dir.path.string() +
             "/over.json: /answers: 100001 answers; at most 100000 are read, and this derivation has 39 steps\n");
 }
@@ -85,7 +81,7 @@ TEST_CASE("Ids that are no step are reported, not counted, and do not fail the r
   shadestep::testing::TempDir dir;
   const std::string file =
       dir.write("a.json", R"({"answers": {"flat": 3.86, "gouraud": 4.47, "phong": 4.49, "nonsense": [1]}})");
-  const Run r = check({kRogers, file, "--format", "json"});
+  const CliResult r = run_check({kRogers, file, "--format", "json"});
   CHECK(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["format"] == "shadestep-check/1");
@@ -99,12 +95,12 @@ TEST_CASE("Ids that are no step are reported, not counted, and do not fail the r
 TEST_CASE("Status 1 when a required step is wrong, 2 for a bad tolerance", "[answers]") {
   shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86, "gouraud": 4.60, "phong": 4.49}})");
-  CHECK(check({kRogers, file}).status == 1);
-  CHECK(check({kRogers, file, "--tolerance", "abs:0.2"}).status == 0);
-  const Run bad = check({kRogers, file, "--tolerance", "abs"});
+  CHECK(run_check({kRogers, file}).status == 1);
+  CHECK(run_check({kRogers, file, "--tolerance", "abs:0.2"}).status == 0);
+  const CliResult bad = run_check({kRogers, file, "--tolerance", "abs"});
   CHECK(bad.status == 2);
   CHECK(bad.err == "shadestep: --tolerance: abs: expected a number ≥ 0, got \"\"\n");
-  const Run two = check({kRogers, file, file});
+  const CliResult two = run_check({kRogers, file, file});
   CHECK(two.status == 2);
   CHECK(two.err == "shadestep: several answer files need --gradebook FILE to write the marks to\n");
 }
@@ -113,37 +109,37 @@ TEST_CASE("Misused options and a bad --tolerance are the command line's, named b
   shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86}})");
   const std::string missing = (dir.path / "no-such-problem.json").string();
-  const Run hex = check({missing, file, "--tolerance", "abs:0x10"});
+  const CliResult hex = run_check({missing, file, "--tolerance", "abs:0x10"});
   CHECK(hex.status == 2);
   CHECK(hex.err == "shadestep: --tolerance: abs: expected a number ≥ 0, got \"0x10\"\n");
-  CHECK(check({kRogers, file, "--tolerance", "abs: 1"}).err ==
+  CHECK(run_check({kRogers, file, "--tolerance", "abs: 1"}).err ==
         "shadestep: --tolerance: abs: expected a number ≥ 0, got \" 1\"\n");
-  CHECK(check({kRogers, file, "--tolerance", "\x1b[31m"}).err ==
+  CHECK(run_check({kRogers, file, "--tolerance", "\x1b[31m"}).err ==
         "shadestep: --tolerance: expected abs:A, rel:R, sigfigs:S, decimals:K or rounding:K, got \"\\x1B[31m\"\n");
-  const Run o =
-      check({kRogers, file, "--gradebook", (dir.path / "g.csv").string(), "-o", (dir.path / "r.md").string()});
+  const CliResult o =
+      run_check({kRogers, file, "--gradebook", (dir.path / "g.csv").string(), "-o", (dir.path / "r.md").string()});
   CHECK(o.status == 2);
   CHECK(o.err == "shadestep: -o writes one report; with --gradebook the marks go to the CSV\n");
   CHECK_FALSE(fs::exists(dir.path / "g.csv"));
-  CHECK(check({kRogers, file, "--format", "csv"}).err ==
+  CHECK(run_check({kRogers, file, "--format", "csv"}).err ==
         "shadestep: --format: expected \"md\", \"json\", \"tex\" or \"pdf\", got \"csv\"\nRun 'shadestep --help' for "
         "usage.\n");
-  CHECK(check({missing, file}).err == missing + ": cannot open the file\n");  // a real file problem names the file
+  CHECK(run_check({missing, file}).err == missing + ": cannot open the file\n");  // a real file problem names the file
 }
 
 TEST_CASE("An answer key from the file is quoted with its escapes", "[answers]") {
   shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"answers": {"flat": 3.86, "flat.I_P": 3.86}})");
-  const Run r = check({kRogers, file});
+  const CliResult r = run_check({kRogers, file});
   CHECK(r.err == file + ": /answers/flat.I_P: \"flat\" and \"flat.I_P\" are the same step; give it once\n");
   const std::string twice = dir.write("b.json", "{\"answers\": {\"x\\u001b\": 1, \"x\\u001b\": 2}}");
-  CHECK(check({kRogers, twice}).err == twice + ": /answers/x\\x1B: the key \"x\\x1B\" is given twice\n");
+  CHECK(run_check({kRogers, twice}).err == twice + ": /answers/x\\x1B: the key \"x\\x1B\" is given twice\n");
 }
 
 TEST_CASE("A student's name cannot forge a line of the gradebook's summary", "[answers]") {
   shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"({"student": "eve\nalice: 3 of 3", "answers": {}})");
-  const Run r = check({kRogers, file, "--gradebook", (dir.path / "g.csv").string()});
+  const CliResult r = run_check({kRogers, file, "--gradebook", (dir.path / "g.csv").string()});
   CHECK(r.status == 1);
   CHECK(r.out == "eve\\nalice: 3 of 3: 0 of 3\n");
 }
@@ -158,7 +154,7 @@ TEST_CASE("The gradebook marks every submission and gives a broken one a row tha
   std::ofstream(subs / "broken.json") << R"({"answers": {"flat": })";
   std::ofstream(subs / "notes.txt") << "not a submission";
   const std::string csv = (dir.path / "grades.csv").string();
-  const Run r = check({kRogers, subs.string(), "--gradebook", csv});
+  const CliResult r = run_check({kRogers, subs.string(), "--gradebook", csv});
   CHECK(r.status == 1);
   const std::string s = subs.string();
   CHECK(
@@ -190,7 +186,7 @@ TEST_CASE("A gradebook holds one submission's verdicts at a time, however large 
   const long before = Tally::live();
   Tally::reset_peak();
   const std::string csv = (dir.path / "grades.csv").string();
-  const Run r = check({kRogers, subs.string(), "--gradebook", csv});
+  const CliResult r = run_check({kRogers, subs.string(), "--gradebook", csv});
   CHECK(r.status == 1);
   CHECK(Tally::live() == before);
   CHECK(Tally::peak() - before >= 5);   // a submission's own verdicts were counted
@@ -205,9 +201,9 @@ TEST_CASE("A gradebook holds one submission's verdicts at a time, however large 
 TEST_CASE("Any finite number is a student's answer to mark, however large or small", "[answers]") {
   // Not an attack on the marker: 1e300 and 1e-300 are wrong answers, marked as such.
   shadestep::testing::TempDir dir;
-  const Run r =
-      check({kRogers, dir.write("a.json", R"({"answers": {"flat": 1e300, "gouraud.I_A": 1e-300, "phong": 4.49}})"),
-             "--format", "json"});
+  const CliResult r =
+      run_check({kRogers, dir.write("a.json", R"({"answers": {"flat": 1e300, "gouraud.I_A": 1e-300, "phong": 4.49}})"),
+                 "--format", "json"});
   CHECK(r.status == 1);
   const nlohmann::json report = nlohmann::json::parse(r.out);
   CHECK(report["verdicts"][0]["status"] == "incorrect");
@@ -221,7 +217,7 @@ TEST_CASE("A spreadsheet formula in a student's name is kept as text", "[answers
   shadestep::testing::TempDir dir;
   const std::string file = dir.write("a.json", R"J({"student": "=HYPERLINK(\"x\",\"y\")", "answers": {}})J");
   const std::string csv = (dir.path / "grades.csv").string();
-  CHECK(check({kRogers, file, "--gradebook", csv}).status == 1);
+  CHECK(run_check({kRogers, file, "--gradebook", csv}).status == 1);
   CHECK(read(csv).find("\n\"'=HYPERLINK(\"\"x\"\",\"\"y\"\")\",") != std::string::npos);
 }
 
@@ -230,9 +226,9 @@ TEST_CASE("A formula after a leading tab or carriage return in a student's name 
   shadestep::testing::TempDir dir;
   const std::string csv = (dir.path / "grades.csv").string();
   const std::string tab = dir.write("tab.json", R"J({"student": "\t=1+1", "answers": {}})J");
-  CHECK(check({kRogers, tab, "--gradebook", csv}).status == 1);
+  CHECK(run_check({kRogers, tab, "--gradebook", csv}).status == 1);
   CHECK(read(csv).find("\n'\t=1+1," + tab + ",0,3,") != std::string::npos);
   const std::string cr = dir.write("cr.json", R"J({"student": "\r@SUM(A1)", "answers": {}})J");
-  CHECK(check({kRogers, cr, "--gradebook", csv}).status == 1);
+  CHECK(run_check({kRogers, cr, "--gradebook", csv}).status == 1);
   CHECK(read(csv).find("\n\"'\r@SUM(A1)\"," + cr + ",0,3,") != std::string::npos);
 }

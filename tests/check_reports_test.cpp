@@ -18,7 +18,6 @@ using namespace shadestep::testing;
 
 namespace {
 
-const std::string kRogers = source_path("problems/rogers-surface.json");
 const std::string kTemplate = source_path("examples/vary/rogers-surface.json");
 // The notes' example worked exactly: flat 3.86, Gouraud 4.47, Phong 4.49 (tests/answers);
 // Gouraud 4.60 is wrong, and Phong left out is missing: 1 of 3.

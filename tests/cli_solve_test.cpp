@@ -10,25 +10,21 @@ using namespace shadestep;
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out, err;
-};
+using shadestep::testing::CliResult;
 
-Run solve(std::vector<std::string> args) {
+// `shadestep solve ARGS…`.
+CliResult run_solve(std::vector<std::string> args) {
   args.insert(args.begin(), "solve");
-  std::ostringstream out, err;
-  const int status = run_cli(args, out, err);
-  return {status, out.str(), err.str()};
+  return shadestep::testing::run(args);
 }
 
-const std::string kRogers = SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json";
+using shadestep::testing::kRogers;
 const std::string kTwoLights = SHADESTEP_SOURCE_DIR "/problems/two-lights.json";
 
 }  // namespace
 
 TEST_CASE("solve --format tex writes a whole LaTeX document", "[cli]") {
-  const Run r = solve({kRogers, "--format", "tex"});
+  const CliResult r = run_solve({kRogers, "--format", "tex"});
   CHECK(r.status == 0);
   CHECK(r.out.rfind("% Written by shadestep.\n\\documentclass", 0) == 0);
   CHECK(r.out.find("\\begin{tikzpicture}") != std::string::npos);
@@ -36,7 +32,7 @@ TEST_CASE("solve --format tex writes a whole LaTeX document", "[cli]") {
 }
 
 TEST_CASE("solve with several files numbers the problems in one document", "[cli]") {
-  const Run r = solve({kRogers, kTwoLights, "--part", "statement"});
+  const CliResult r = run_solve({kRogers, kTwoLights, "--part", "statement"});
   CHECK(r.status == 0);
   CHECK(r.out.find("## Problem 1: Rogers' four-plane surface") != std::string::npos);
   CHECK(r.out.find("## Problem 2: Key and fill lights on a bevelled panel") != std::string::npos);
@@ -45,55 +41,57 @@ TEST_CASE("solve with several files numbers the problems in one document", "[cli
 
 TEST_CASE("solve rejects options that do not fit the format, in one line with exit 2", "[cli]") {
   // The command line is to blame, not the problem file or the output: no file is named.
-  const Run fragment = solve({kRogers, "--fragment", "--format", "md"});
+  const CliResult fragment = run_solve({kRogers, "--fragment", "--format", "md"});
   CHECK(fragment.status == 2);
   CHECK(fragment.err == "shadestep: --fragment is for --format tex\n");
-  CHECK(solve({kRogers, "--format", "json", "--part", "statement"}).err ==
+  CHECK(run_solve({kRogers, "--format", "json", "--part", "statement"}).err ==
         "shadestep: --part is for Markdown and LaTeX; the JSON derivation is always whole\n");
-  const Run pdf = solve({kRogers, "--format", "md", "-o", "sheet.pdf"});
+  const CliResult pdf = run_solve({kRogers, "--format", "md", "-o", "sheet.pdf"});
   CHECK(pdf.status == 2);
   CHECK(pdf.err ==
         "shadestep: --format md and -o \"sheet.pdf\" disagree: a .pdf file is --format pdf; give one of them\n");
-  CHECK(solve({kRogers, "--fragment", "-o", "sheet.pdf"}).err ==
+  CHECK(run_solve({kRogers, "--fragment", "-o", "sheet.pdf"}).err ==
         "shadestep: a fragment is not a whole document and cannot be typeset alone\n");
 }
 
 TEST_CASE("a misuse of the options is reported before any file is read", "[cli]") {
-  const Run r = solve({SHADESTEP_SOURCE_DIR "/problems/no-such-problem.json", "--fragment", "--format", "md"});
+  const CliResult r =
+      run_solve({SHADESTEP_SOURCE_DIR "/problems/no-such-problem.json", "--fragment", "--format", "md"});
   CHECK(r.status == 2);
   CHECK(r.err == "shadestep: --fragment is for --format tex\n");
 }
 
 TEST_CASE("solve reads --format, --carry, --weights and --part as one of their words", "[cli]") {
   const std::string help = "Run 'shadestep --help' for usage.\n";
-  const Run format = solve({kRogers, "--format", "docx"});
+  const CliResult format = run_solve({kRogers, "--format", "docx"});
   CHECK(format.status == 2);
   CHECK(format.err ==
         "shadestep: --format: expected \"md\", \"json\", \"tex\", \"moodle\", \"pdf\" or \"page\", got \"docx\"\n" +
             help);
-  CHECK(solve({kRogers, "--format", "jsn"}).err ==
+  CHECK(run_solve({kRogers, "--format", "jsn"}).err ==
         "shadestep: --format: expected \"md\", \"json\", \"tex\", \"moodle\", \"pdf\" or \"page\", got \"jsn\" (did "
         "you mean \"json\"?)\n" +
             help);
   // The enum's own numbers are not words of the option.
-  CHECK(solve({kRogers, "--carry", "1"}).err ==
+  CHECK(run_solve({kRogers, "--carry", "1"}).err ==
         "shadestep: --carry: expected \"exact\" or \"displayed\", got \"1\"\n" + help);
-  CHECK(solve({kRogers, "--weights", "0"}).err ==
+  CHECK(run_solve({kRogers, "--weights", "0"}).err ==
         "shadestep: --weights: expected \"linear\" or \"notes\", got \"0\"\n" + help);
-  CHECK(solve({kRogers, "--part", "Both"}).err ==
+  CHECK(run_solve({kRogers, "--part", "Both"}).err ==
         "shadestep: --part: expected \"statement\", \"solution\", \"both\" or \"results\", got \"Both\" (did you mean "
         "\"both\"?)\n" +
             help);
-  CHECK(solve({kRogers, "--part", "a\nb"}).err ==
+  CHECK(run_solve({kRogers, "--part", "a\nb"}).err ==
         "shadestep: --part: expected \"statement\", \"solution\", \"both\" or \"results\", got \"a\\nb\"\n" + help);
   // Each word gives what it says.
-  CHECK(solve({kRogers, "--format", "json"}).out.rfind("{", 0) == 0);
-  CHECK(solve({kRogers, "--format", "tex"}).out.rfind("% Written by shadestep.", 0) == 0);
-  CHECK(solve({kRogers, "--format", "md"}).out.rfind("# Rogers' four-plane surface\n", 0) == 0);
-  CHECK(solve({kRogers, "--format", "json", "--carry", "displayed"}).out.find("\"carry\": \"displayed\"") !=
+  CHECK(run_solve({kRogers, "--format", "json"}).out.rfind("{", 0) == 0);
+  CHECK(run_solve({kRogers, "--format", "tex"}).out.rfind("% Written by shadestep.", 0) == 0);
+  CHECK(run_solve({kRogers, "--format", "md"}).out.rfind("# Rogers' four-plane surface\n", 0) == 0);
+  CHECK(run_solve({kRogers, "--format", "json", "--carry", "displayed"}).out.find("\"carry\": \"displayed\"") !=
         std::string::npos);
-  CHECK(solve({kRogers, "--format", "json", "--carry", "exact"}).out.find("\"carry\": \"exact\"") != std::string::npos);
-  CHECK(solve({kRogers, "--part", "statement"}).out.find("## Results") == std::string::npos);
+  CHECK(run_solve({kRogers, "--format", "json", "--carry", "exact"}).out.find("\"carry\": \"exact\"") !=
+        std::string::npos);
+  CHECK(run_solve({kRogers, "--part", "statement"}).out.find("## Results") == std::string::npos);
 }
 
 namespace {
@@ -110,42 +108,42 @@ std::string section(const std::string& text, const std::string& from, const std:
 
 TEST_CASE("solve --part results is each technique's result and nothing else, as the whole solution has them",
           "[cli][results]") {
-  const Run both = solve({kRogers});
-  const Run results = solve({kRogers, "--part", "results"});
+  const CliResult both = run_solve({kRogers});
+  const CliResult results = run_solve({kRogers, "--part", "results"});
   REQUIRE(results.status == 0);
   // The title, then the table of results exactly as the whole solution ends.
   CHECK(results.out == "# Rogers' four-plane surface\n\n" + section(both.out, "## Results\n", "##"));
   CHECK(results.out.find("| Flat shading | 3.86 |") != std::string::npos);
   // Several points: the table of a row per point, and nothing of the steps.
   const std::string points = SHADESTEP_SOURCE_DIR "/problems/rogers-centroid-and-a-point.json";
-  const Run many = solve({points, "--part", "results"});
+  const CliResult many = run_solve({points, "--part", "results"});
   REQUIRE(many.status == 0);
   CHECK(many.out.find("| Point |") != std::string::npos);
-  const std::string whole = solve({points}).out;
+  const std::string whole = run_solve({points}).out;
   CHECK(many.out == whole.substr(0, whole.find('\n') + 2) + section(whole, "## Results\n", "##"));
   // A set: "Results" as its title, each problem under its heading with its own table.
-  const Run set = solve({kRogers, kTwoLights, "--part", "results"});
+  const CliResult set = run_solve({kRogers, kTwoLights, "--part", "results"});
   CHECK(set.out.rfind("# Results\n", 0) == 0);
   CHECK(set.out.find("## Problem 2: Key and fill lights on a bevelled panel\n\n### Results\n") != std::string::npos);
-  for (const Run* r : {&results, &many, &set}) {
+  for (const CliResult* r : {&results, &many, &set}) {
     CHECK(r->out.find("Given") == std::string::npos);
     CHECK(r->out.find("**1.**") == std::string::npos);
     CHECK(r->out.find("Hand in") == std::string::npos);
   }
   // LaTeX too (the PDF is typeset from it: tests/latex_check.py results).
-  const Run tex = solve({kRogers, "--format", "tex", "--part", "results"});
+  const CliResult tex = run_solve({kRogers, "--format", "tex", "--part", "results"});
   REQUIRE(tex.status == 0);
   CHECK(tex.out.find("\\section*{Results}") != std::string::npos);
   CHECK(tex.out.find("Flat shading & 3.86 \\\\") != std::string::npos);
   CHECK(tex.out.find("Given") == std::string::npos);
   // The formats without --part refuse it as they refuse the others.
-  CHECK(solve({kRogers, "--format", "json", "--part", "results"}).err ==
+  CHECK(run_solve({kRogers, "--format", "json", "--part", "results"}).err ==
         "shadestep: --part is for Markdown and LaTeX; the JSON derivation is always whole\n");
 }
 
 TEST_CASE("solve names the bad file of a set and writes nothing", "[cli]") {
   const std::string missing = SHADESTEP_SOURCE_DIR "/problems/no-such-problem.json";
-  const Run r = solve({kRogers, missing, "--format", "tex"});
+  const CliResult r = run_solve({kRogers, missing, "--format", "tex"});
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   CHECK(r.err == missing + ": cannot open the file\n");
@@ -158,9 +156,9 @@ TEST_CASE("solve validates the checking object as check does, step ids included"
   auto solve_with = [&](const nlohmann::json& checking) {
     doc["checking"] = checking;
     std::ofstream(path) << doc.dump();
-    return solve({path});
+    return run_solve({path});
   };
-  Run r = solve_with({{"requird", {"flat"}}});
+  CliResult r = solve_with({{"requird", {"flat"}}});
   CHECK(r.status == 2);
   CHECK(r.err == path + ": /checking/requird: unknown key \"requird\" (did you mean \"required\"?)\n");
   r = solve_with({{"required", {"gouraud.I_Z"}}});
@@ -183,7 +181,7 @@ TEST_CASE("solve --out-dir writes one output per problem and skips a bad one by 
   const std::string copy = (dir / "in" / "other" / "rogers-surface.json").string();
   fs::copy_file(kRogers, copy);
   const std::string out = (dir / "out").string();
-  const Run r = solve({kRogers, bad, kTwoLights, copy, "--out-dir", out, "--format", "json"});
+  const CliResult r = run_solve({kRogers, bad, kTwoLights, copy, "--out-dir", out, "--format", "json"});
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   CHECK(r.err == bad + ": /title: expected a string, got 1\n");
@@ -195,12 +193,12 @@ TEST_CASE("solve --out-dir writes one output per problem and skips a bad one by 
   std::ifstream written(dir / "out" / "two-lights.json");
   std::stringstream text;
   text << written.rdbuf();
-  CHECK(text.str() == solve({kTwoLights, "--format", "json"}).out);
+  CHECK(text.str() == run_solve({kTwoLights, "--format", "json"}).out);
 
-  const Run md = solve({kRogers, "--out-dir", out});
+  const CliResult md = run_solve({kRogers, "--out-dir", out});
   CHECK(md.status == 0);
   CHECK(fs::exists(dir / "out" / "rogers-surface.md"));
-  const Run both = solve({kRogers, "--out-dir", out, "-o", (dir / "x.md").string()});
+  const CliResult both = run_solve({kRogers, "--out-dir", out, "-o", (dir / "x.md").string()});
   CHECK(both.status == 2);
   CHECK(both.err ==
         "shadestep: --out-dir writes one file per problem; -o writes them all into one: give one of them\n");

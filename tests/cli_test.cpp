@@ -14,8 +14,6 @@ namespace {
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
-const std::string kRogers = source_path("problems/rogers-surface.json");
-
 }  // namespace
 
 TEST_CASE("solve prints the Markdown solution and exits 0", "[cli]") {

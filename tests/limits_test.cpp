@@ -22,8 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRogers = source_path("problems/rogers-surface.json");
-
 // n arrays inside one another.
 std::string nested(int n) {
   return std::string(static_cast<size_t>(n), '[') + std::string(static_cast<size_t>(n), ']');

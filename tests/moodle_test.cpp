@@ -21,7 +21,8 @@ using namespace shadestep;
 
 namespace {
 
-const std::string kRogers = SHADESTEP_SOURCE_DIR "/problems/rogers-surface.json";
+using shadestep::testing::CliResult;
+using shadestep::testing::kRogers;
 
 // What Moodle's Cloze parser does to a sub-question's feedback once it has found its end
 // (question/type/multianswer/questiontype.php): html_entity_decode, for the references this
@@ -46,17 +47,6 @@ std::string moodle_decodes(const std::string& raw) {
   return out;
 }
 
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-Run cli(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  const int status = run_cli(args, out, err);
-  return {status, out.str(), err.str()};
-}
-
 // The bank's XML with the XML's escaping undone, then the Cloze text's braces: the HTML Moodle shows.
 std::string shown(std::string xml) {
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"&lt;", "<"},
@@ -70,7 +60,7 @@ std::string shown(std::string xml) {
   return xml;
 }
 
-Problem load(const std::string& path) {
+Problem load_file(const std::string& path) {
   std::ifstream in(path);
   return parse_problem(nlohmann::json::parse(in), path);
 }
@@ -176,7 +166,7 @@ TEST_CASE("moodle_accepts keeps 14 significant digits and adds 1e-14 of the valu
 TEST_CASE("the bank's answers name what check names for every number probed, in Moodle's order", "[moodle]") {
   // rogers-blinn's phong.I_P: 4.742 lies past the accepted range's top, in the range of
   // no-renormalize, whose value (4.62) the accepted range holds.
-  const Problem blinn = load(SHADESTEP_SOURCE_DIR "/problems/rogers-blinn.json");
+  const Problem blinn = load_file(SHADESTEP_SOURCE_DIR "/problems/rogers-blinn.json");
   {
     const Marker marker(blinn);
     const MoodleQuestion q = moodle_question(marker, "c");
@@ -188,13 +178,13 @@ TEST_CASE("the bank's answers name what check names for every number probed, in 
     CHECK(hit->percent == 0);
     CHECK(hit->feedback.rfind("You used the interpolated normal", 0) == 0);
   }
-  std::vector<Problem> problems{load(kRogers), blinn, load(SHADESTEP_SOURCE_DIR "/problems/two-lights.json")};
+  std::vector<Problem> problems{load_file(kRogers), blinn, load_file(SHADESTEP_SOURCE_DIR "/problems/two-lights.json")};
   shadestep::testing::TempDir dir;
-  REQUIRE(cli({"vary", SHADESTEP_SOURCE_DIR "/examples/vary/rogers-surface.json", "--count", "6", "--out-dir",
-               dir.path.string()})
+  REQUIRE(shadestep::testing::run({"vary", SHADESTEP_SOURCE_DIR "/examples/vary/rogers-surface.json", "--count", "6",
+                                   "--out-dir", dir.path.string()})
               .status == 0);
   for (const auto& entry : std::filesystem::directory_iterator(dir.path))
-    problems.push_back(load(entry.path().string()));
+    problems.push_back(load_file(entry.path().string()));
   for (const Problem& p : problems) {
     const std::vector<std::string> wrong = disagreements(p);
     INFO(p.file << ": " << wrong.size() << " disagreements" << (wrong.empty() ? "" : ", the first " + wrong[0]));
@@ -205,7 +195,7 @@ TEST_CASE("the bank's answers name what check names for every number probed, in 
 TEST_CASE("a box names a mistake once, or over stretches apart where check's choice interleaves", "[moodle]") {
   int once = 0;
   for (const char* name : {"rogers-surface", "rogers-blinn", "two-lights", "rogers-scanlines"}) {
-    const Marker marker(load(std::string(SHADESTEP_SOURCE_DIR "/problems/") + name + ".json"));
+    const Marker marker(load_file(std::string(SHADESTEP_SOURCE_DIR "/problems/") + name + ".json"));
     for (const auto& s : moodle_question(marker, "c").steps) {
       for (const auto& box : s.boxes) {
         std::map<std::string, std::vector<std::pair<double, double>>> by;
@@ -221,7 +211,7 @@ TEST_CASE("a box names a mistake once, or over stretches apart where check's cho
   }
   CHECK(once > 0);
   // rogers-blinn's phong.I_P named no-renormalize twice, cut about the accepted range: now once.
-  const Marker blinn(load(SHADESTEP_SOURCE_DIR "/problems/rogers-blinn.json"));
+  const Marker blinn(load_file(SHADESTEP_SOURCE_DIR "/problems/rogers-blinn.json"));
   const MoodleQuestion q = moodle_question(blinn, "c");
   const MoodleBox& box = q.steps.back().boxes[0];
   std::set<std::string> seen;
@@ -229,7 +219,7 @@ TEST_CASE("a box names a mistake once, or over stretches apart where check's cho
 }
 
 TEST_CASE("each box is labelled with its step's words and symbol, not the solution's sentence", "[moodle]") {
-  const Problem p = load(kRogers);
+  const Problem p = load_file(kRogers);
   const std::string xml = shown(moodle_bank({p}));
   CHECK(xml.find("<b>1.</b> Flat: intensity at P, \\(I_{P} =\\)") != std::string::npos);
   CHECK(xml.find("<b>2.</b> Gouraud: intensity at P, \\(I_{P} =\\)") != std::string::npos);
@@ -326,7 +316,7 @@ TEST_CASE("solve --format moodle refuses the options of documents, in one line",
                                                 {"--template", "x"}}) {
     std::vector<std::string> args{"solve", kRogers, "--format", "moodle"};
     args.insert(args.end(), extra.begin(), extra.end());
-    const Run r = cli(args);
+    const CliResult r = shadestep::testing::run(args);
     CHECK(r.status == 2);
     CHECK(r.err == message);
     CHECK(r.out.empty());
@@ -337,13 +327,14 @@ TEST_CASE("solve --format moodle --out-dir writes STEM.xml, and a bad problem is
   shadestep::testing::TempDir dir;
   const std::string bad = (dir.path / "bad.json").string();
   std::ofstream(bad) << R"({"title": "x"})";
-  const Run r = cli({"solve", kRogers, bad, "--format", "moodle", "--out-dir", (dir.path / "out").string()});
+  const CliResult r =
+      shadestep::testing::run({"solve", kRogers, bad, "--format", "moodle", "--out-dir", (dir.path / "out").string()});
   CHECK(r.status == 2);
   CHECK(std::filesystem::exists(dir.path / "out" / "rogers-surface.xml"));
   CHECK(!std::filesystem::exists(dir.path / "out" / "bad.xml"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.err.rfind(bad + ": ", 0) == 0);
-  const Run one = cli({"solve", bad, "--format", "moodle"});
+  const CliResult one = shadestep::testing::run({"solve", bad, "--format", "moodle"});
   CHECK(one.status == 2);
   CHECK(one.out.empty());
   CHECK(std::count(one.err.begin(), one.err.end(), '\n') == 1);
@@ -378,7 +369,7 @@ TEST_CASE("the variants of one template share its category, each question named 
   CHECK(shown(xml).find("<text><p>Variant: ann \xc2\xb7 template: week7-rogers</p>\n") != std::string::npos);
   CHECK(shown(xml).find("<text><p>Variant: bob \xc2\xb7 template: week7-rogers</p>\n") != std::string::npos);
   // A plain problem has no such line.
-  CHECK(moodle_bank({load(kRogers)}).find("Variant:") == std::string::npos);
+  CHECK(moodle_bank({load_file(kRogers)}).find("Variant:") == std::string::npos);
 }
 
 TEST_CASE("a scan-line problem's bank holds the table's first steps, neither its token nor a Markdown table",

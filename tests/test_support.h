@@ -70,6 +70,9 @@ inline std::string source_path(const std::string& relative) {
   return std::string(SHADESTEP_SOURCE_DIR) + "/" + relative;
 }
 
+// The notes' example, the problem most tests start from.
+inline const std::string kRogers = source_path("problems/rogers-surface.json");
+
 // A file's bytes.
 inline std::string read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

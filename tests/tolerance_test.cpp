@@ -33,7 +33,7 @@ bool accepts(const std::string& spec, const std::string& step, double v) {
   return range(chain(), spec, "flat.I_" + step).contains(v);
 }
 
-std::string parse_error(const std::string& spec) {
+std::string tolerance_error(const std::string& spec) {
   try {
     tol(spec);
   } catch (const InputError& e) {
@@ -118,12 +118,12 @@ TEST_CASE("rounding:2 accepts the notes' I_A = 4.25 for Rogers' example, and rou
 }
 
 TEST_CASE("A tolerance that cannot be read says what is expected", "[tolerance]") {
-  CHECK(parse_error("bogus") ==
+  CHECK(tolerance_error("bogus") ==
         "p.json: /checking/tolerance: expected abs:A, rel:R, sigfigs:S, decimals:K or rounding:K, got \"bogus\"");
-  CHECK(parse_error("sigfigs:0") ==
+  CHECK(tolerance_error("sigfigs:0") ==
         "p.json: /checking/tolerance: sigfigs: expected a whole number from 1 to 15, got \"0\"");
-  CHECK(parse_error("abs:-1") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"-1\"");
-  CHECK(parse_error("decimals:2.5") ==
+  CHECK(tolerance_error("abs:-1") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"-1\"");
+  CHECK(tolerance_error("decimals:2.5") ==
         "p.json: /checking/tolerance: decimals: expected a whole number from 0 to 10, got \"2.5\"");
   CHECK(tol("rounding").digits == 2);
   CHECK(tol("rounding:4").spec() == "rounding:4");
@@ -131,23 +131,23 @@ TEST_CASE("A tolerance that cannot be read says what is expected", "[tolerance]"
 
 TEST_CASE("A tolerance's numbers are plain decimals", "[tolerance]") {
   // strtod once read 0x10 as 16, and strtol skipped the space of "abs: 1".
-  CHECK(parse_error("abs:0x10") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"0x10\"");
-  CHECK(parse_error("abs: 1") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \" 1\"");
-  CHECK(parse_error("abs:1 ") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1 \"");
-  CHECK(parse_error("abs:+1") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"+1\"");
-  CHECK(parse_error("rel:inf") == "p.json: /checking/tolerance: rel: expected a number ≥ 0, got \"inf\"");
-  CHECK(parse_error("rel:nan") == "p.json: /checking/tolerance: rel: expected a number ≥ 0, got \"nan\"");
-  CHECK(parse_error("abs:.5") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \".5\"");
-  CHECK(parse_error("abs:1.") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1.\"");
-  CHECK(parse_error("abs:1e") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1e\"");
-  CHECK(parse_error("abs:1e400") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1e400\"");
-  CHECK(parse_error("rounding: 2") ==
+  CHECK(tolerance_error("abs:0x10") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"0x10\"");
+  CHECK(tolerance_error("abs: 1") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \" 1\"");
+  CHECK(tolerance_error("abs:1 ") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1 \"");
+  CHECK(tolerance_error("abs:+1") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"+1\"");
+  CHECK(tolerance_error("rel:inf") == "p.json: /checking/tolerance: rel: expected a number ≥ 0, got \"inf\"");
+  CHECK(tolerance_error("rel:nan") == "p.json: /checking/tolerance: rel: expected a number ≥ 0, got \"nan\"");
+  CHECK(tolerance_error("abs:.5") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \".5\"");
+  CHECK(tolerance_error("abs:1.") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1.\"");
+  CHECK(tolerance_error("abs:1e") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1e\"");
+  CHECK(tolerance_error("abs:1e400") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1e400\"");
+  CHECK(tolerance_error("rounding: 2") ==
         "p.json: /checking/tolerance: rounding: expected a whole number from 0 to 10, got \" 2\"");
-  CHECK(parse_error("sigfigs:+3") ==
+  CHECK(tolerance_error("sigfigs:+3") ==
         "p.json: /checking/tolerance: sigfigs: expected a whole number from 1 to 15, got \"+3\"");
-  CHECK(parse_error("decimals:0x2") ==
+  CHECK(tolerance_error("decimals:0x2") ==
         "p.json: /checking/tolerance: decimals: expected a whole number from 0 to 10, got \"0x2\"");
-  CHECK(parse_error("decimals:99999999999999999999") ==
+  CHECK(tolerance_error("decimals:99999999999999999999") ==
         "p.json: /checking/tolerance: decimals: expected a whole number from 0 to 10, got \"99999999999999999999\"");
   CHECK(tol("abs:0.05").amount == 0.05);
   CHECK(tol("abs:5e-2").amount == 0.05);
@@ -159,7 +159,7 @@ TEST_CASE("A tolerance's numbers are plain decimals", "[tolerance]") {
 }
 
 TEST_CASE("A tolerance that cannot be read is quoted on one line", "[tolerance]") {
-  CHECK(parse_error("abs:1\n") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1\\n\"");
-  CHECK(parse_error("\x1b[31m") ==
+  CHECK(tolerance_error("abs:1\n") == "p.json: /checking/tolerance: abs: expected a number ≥ 0, got \"1\\n\"");
+  CHECK(tolerance_error("\x1b[31m") ==
         "p.json: /checking/tolerance: expected abs:A, rel:R, sigfigs:S, decimals:K or rounding:K, got \"\\x1B[31m\"");
 }

@@ -11,6 +11,7 @@
 
 #include "problem/suggest.h"
 #include "text/numbers.h"
+#include "text/utf8.h"
 
 namespace shadestep {
 namespace {
@@ -20,28 +21,13 @@ bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
-// The length of the UTF-8 character at text[i], or 0 if the bytes there are not one.
-size_t utf8_length(std::string_view text, size_t i) {
-  const auto lead = static_cast<unsigned char>(text[i]);
-  const size_t n = lead < 0x80                    ? 1
-                   : lead >= 0xC2 && lead <= 0xDF ? 2
-                   : lead >= 0xE0 && lead <= 0xEF ? 3
-                   : lead >= 0xF0 && lead <= 0xF4 ? 4
-                                                  : 0;
-  if (n == 0 || i + n > text.size()) return 0;
-  for (size_t k = 1; k < n; ++k) {
-    if (!is_continuation(text[i + k])) return 0;
-  }
-  return n;
-}
-
 // A piece of the text in double quotes, with quotes, backslashes, control characters and
 // bytes that are not UTF-8 escaped, so that an error message stays one line of UTF-8.
-std::string quote(std::string_view piece) {
+std::string quote_piece(std::string_view piece) {
   std::string out = "\"";
   for (size_t i = 0; i < piece.size();) {
     const char c = piece[i];
-    const size_t n = utf8_length(piece, i);
+    const size_t n = utf8_char_length(piece, i);
     if (c == '"' || c == '\\') {
       out += '\\', out += c;
     } else if (n == 0 || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
@@ -199,7 +185,8 @@ class Parser {
     if (token_.kind == Token::End) {
       throw ExpressionError(token_.begin, fmt::format("expected {} at the end", what));
     }
-    std::string message = fmt::format("expected {} at {}, got {}", what, column(token_.begin), quote(token_.text));
+    std::string message =
+        fmt::format("expected {} at {}, got {}", what, column(token_.begin), quote_piece(token_.text));
     if (token_.kind == Token::Degree) {
       message += " (an angle in degrees goes inside sin, cos or tan)";
     } else if (after_operand && (token_.kind == Token::Number || token_.kind == Token::Name || at('('))) {
@@ -221,7 +208,7 @@ class Parser {
       return;
     }
     Token kind = Token::Other;
-    size_t length = std::max<size_t>(1, utf8_length(rest, 0));
+    size_t length = std::max<size_t>(1, utf8_char_length(rest, 0));
     if (is_letter(rest[0])) {
       length = 1;
       while (length < rest.size() && (is_letter(rest[length]) || is_digit(rest[length]))) ++length;
@@ -258,7 +245,7 @@ class Parser {
       const std::string_view word = text_.substr(i, j - i);
       if (word != "deg" && word != "pi" && !function_named(word)) {
         throw ExpressionError(begin, fmt::format("expected a decimal number at {}, got {}", column(begin),
-                                                 quote(text_.substr(begin, j - begin))));
+                                                 quote_piece(text_.substr(begin, j - begin))));
       }
     }
     pos_ = i;
@@ -339,8 +326,8 @@ class Parser {
     if (!function) {
       // Followed by a bracket it was meant as a function, else as a constant.
       const auto& candidates = at('(') ? function_names() : constant_names();
-      throw ExpressionError(name.begin,
-                            fmt::format("unknown name {}{}", quote(name.text), did_you_mean(name.text, candidates)));
+      throw ExpressionError(
+          name.begin, fmt::format("unknown name {}{}", quote_piece(name.text), did_you_mean(name.text, candidates)));
     }
     if (!at('(')) fail_expected(fmt::format("\"(\" after \"{}\"", name.text), false);
     const size_t open = token_.begin;
@@ -473,7 +460,7 @@ class Tree {
       case NodeKind::Number: {
         double x = 0;
         if (!read_decimal(n.text, x)) {
-          throw ExpressionError(n.position, quote(n.text) + " is out of range");
+          throw ExpressionError(n.position, quote_piece(n.text) + " is out of range");
         }
         return x;
       }
