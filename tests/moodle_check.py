@@ -22,7 +22,6 @@ a float, to 14 significant digits (precision = 14); qtype_numerical_answer::get_
 qtype_numerical_question::get_matching_answer gives the first answer whose interval holds the
 number (within_tolerance).
 """
-import concurrent.futures
 import html
 import json
 import math
@@ -195,14 +194,25 @@ def check_variants(binary, template, count, workdir):
     print(f"{count} variants: {agree} of {total} boxes grade every number as check does")
 
 
-def verdict_of(binary, problem, workdir, step, value):
-    """check's verdict on a submission of this one step."""
-    fd, answers = tempfile.mkstemp(suffix=".json", dir=workdir)
-    with os.fdopen(fd, "w") as fh:
-        json.dump({"answers": {step: value}}, fh)
-    report = json.loads(run([binary, "check", problem, answers, "--format", "json"], ok=(0, 1)))
-    os.unlink(answers)
-    return next(v for v in report["verdicts"] if v["id"] == step)
+def verdicts_of(binary, problem, workdir, probes):
+    """check's verdict on each (step, value) of probes, that step handed in alone: one
+    submission each, all marked by one `check` into a gradebook with a JSON report each (as
+    check alone writes it), not a process a number."""
+    if not probes:
+        return []
+    folder = tempfile.mkdtemp(dir=workdir)
+    submissions, reports = os.path.join(folder, "in"), os.path.join(folder, "out")
+    os.mkdir(submissions)
+    for i, (step, value) in enumerate(probes):
+        with open(os.path.join(submissions, f"p{i:06d}.json"), "w") as fh:
+            json.dump({"student": f"p{i:06d}", "answers": {step: value}}, fh)
+    run([binary, "check", problem, submissions, "--gradebook", os.path.join(folder, "grades.csv"),
+         "--out-dir", reports, "--format", "json"], ok=(0, 1))
+    verdicts = []
+    for i, (step, _) in enumerate(probes):
+        with open(os.path.join(reports, f"p{i:06d}.json")) as fh:
+            verdicts.append(next(v for v in json.load(fh)["verdicts"] if v["id"] == step))
+    return verdicts
 
 
 def first_match(sub, x):
@@ -311,6 +321,7 @@ def check_question(binary, problem, q, workdir, category, name):
                           ",".join(shading_reference.MISTAKES), problem]))[problem]
     said = {}  # (id, mistake) -> (value, message)
     values = {}  # id -> the mistakes' values, components
+    worked_out = []  # (mistake, the step's verdict on nothing, value, components)
     for mistake, worked in out.items():
         for v in required:
             value = worked["steps"].get(v["id"])
@@ -318,13 +329,15 @@ def check_question(binary, problem, q, workdir, category, name):
             if value is None or any(abs(c) > 1e9 for c in comps):
                 continue  # beyond 1e9 the bank writes no answer (README, Moodle quizzes)
             values.setdefault(v["id"], []).append(comps)
-            verdict = verdict_of(binary, problem, workdir, v["id"], value)
-            if "mistake" in verdict:
-                said[v["id"], mistake] = (comps, verdict["message"])
-            if "Worked that way" in verdict.get("message", ""):
-                m = re.search(r"Worked that way, .*?= (.*?)\$; the right value is (.*?)\.$", verdict["message"])
-                if m and m.group(1) == m.group(2):
-                    fail(f"{v['id']} ({mistake}): {verdict['message']!r} prints the two alike")
+            worked_out.append((mistake, v, value, comps))
+    marked = verdicts_of(binary, problem, workdir, [(v["id"], value) for _, v, value, _ in worked_out])
+    for (mistake, v, value, comps), verdict in zip(worked_out, marked):
+        if "mistake" in verdict:
+            said[v["id"], mistake] = (comps, verdict["message"])
+        if "Worked that way" in verdict.get("message", ""):
+            m = re.search(r"Worked that way, .*?= (.*?)\$; the right value is (.*?)\.$", verdict["message"])
+            if m and m.group(1) == m.group(2):
+                fail(f"{v['id']} ({mistake}): {verdict['message']!r} prints the two alike")
     messages = {}
     for (i, _), (_, m) in said.items():
         messages.setdefault(i, set()).add(m)
@@ -348,8 +361,7 @@ def check_question(binary, problem, q, workdir, category, name):
             else:
                 given = x
             jobs.append((v, k, sub, x, given))
-    with concurrent.futures.ThreadPoolExecutor(max_workers=8) as pool:
-        verdicts = list(pool.map(lambda j: verdict_of(binary, problem, workdir, j[0]["id"], j[4]), jobs))
+    verdicts = verdicts_of(binary, problem, workdir, [(j[0]["id"], j[4]) for j in jobs])
     wrong = {}
     for (v, k, sub, x, given), verdict in zip(jobs, verdicts):
         hit = first_match(sub, x)
@@ -459,11 +471,8 @@ def check_hostile(binary, workdir):
     json.dump({"answers": {}}, open(empty, "w"))
     report = json.loads(run([binary, "check", path, empty, "--format", "json"], ok=(0, 1)))
     ids = [v["id"] for v in report["verdicts"]]
-    sub = q["subs"][0]
-    for a in sub["answers"][1:]:
-        answers = os.path.join(workdir, "answers.json")
-        json.dump({"answers": {ids[0]: a["value"]}}, open(answers, "w"))
-        verdict = json.loads(run([binary, "check", path, answers, "--format", "json"], ok=(0, 1)))["verdicts"][0]
+    wrong = q["subs"][0]["answers"][1:]
+    for a, verdict in zip(wrong, verdicts_of(binary, path, workdir, [(ids[0], a["value"]) for a in wrong])):
         if displayed(a["feedback"]) != verdict["message"]:
             fail(f"feedback {displayed(a['feedback'])!r}, the checker says {verdict['message']!r}")
     print(f"hostile: {len(feedback)} wrong answers, title, statement and names intact")
