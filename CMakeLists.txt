@@ -7,6 +7,26 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# ccache (Debian's, which scripts/setup installs) when it is there: a build of a tree compiled
+# before, in any folder, takes its objects from the cache. The precompiled headers need the
+# sloppiness (ccache's manual, "Precompiled headers"); base_dir makes paths in this tree
+# relative, so that another clone of it hits the same entries.
+# Each target's sources compiled in batches of 8, one file each (CMake's unity build): the
+# headers' templates are then instantiated and compiled once a batch, not once a source
+# (README, "Building"). A change recompiles its batch; -DSHADESTEP_UNITY_BUILD=OFF compiles
+# each source alone. Names private to a source (anonymous namespaces) must be unique in
+# their target, as in any unity build.
+option(SHADESTEP_UNITY_BUILD "Compile the library's and the tests' sources in batches (unity build)" ON)
+if(SHADESTEP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+find_program(SHADESTEP_CCACHE ccache)
+option(SHADESTEP_USE_CCACHE "Compile through ccache when it is found" ON)
+if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} ${SHADESTEP_CCACHE})
+endif()
 
 option(SHADESTEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SHADESTEP_FUZZ "Build the libFuzzer targets fuzz/fuzz_problem and fuzz/fuzz_answers (clang)" OFF)
@@ -21,8 +41,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 if(SHADESTEP_STATIC)
-  # Debian's libpng-dev and zlib1g-dev ship the static libraries beside the shared ones;
-  # libfmt-dev ships no static fmt, so fmt is compiled in from its headers.
+  # Debian's libpng-dev and zlib1g-dev ship the static libraries beside the shared ones.
   # A build folder configured before without it keeps the shared libraries in its cache:
   # they are looked for again.
   foreach(var PNG_LIBRARY PNG_LIBRARY_RELEASE PNG_LIBRARY_DEBUG ZLIB_LIBRARY ZLIB_LIBRARY_RELEASE ZLIB_LIBRARY_DEBUG)
@@ -34,7 +53,10 @@ if(SHADESTEP_STATIC)
   set(CMAKE_FIND_LIBRARY_SUFFIXES .a)
   find_package(PNG REQUIRED)
   set(CMAKE_FIND_LIBRARY_SUFFIXES ${saved_suffixes})
-  set(FMT_TARGET fmt::fmt-header-only)
+  # Debian ships no static fmt: its implementation is compiled once, from its headers.
+  add_library(fmt_static STATIC cmake/fmt_library.cpp)
+  target_include_directories(fmt_static SYSTEM PUBLIC $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
+  set(FMT_TARGET fmt_static)
 else()
   find_package(PNG REQUIRED)  # Debian: libpng-dev, for --pictures
   set(FMT_TARGET fmt::fmt)
@@ -71,24 +93,22 @@ add_custom_command(
   VERBATIM)
 
 # The self-check page (solve --format page) embeds shadestep's checker compiled to
-# WebAssembly by Emscripten (wasm/build, rebuilt only when one of its sources changes), and
-# KaTeX (Debian's libjs-katex). Without em++ the rest builds and --format page says how to
-# get it; a second build of the same tree (the sanitizers') can leave it out.
+# WebAssembly by Emscripten (wasm/checker.cmake: an object a source, built side by side with
+# the rest), and KaTeX (Debian's libjs-katex). Without em++ the rest builds and --format page
+# says how to get it. A second build of the same tree (the sanitizers') can embed the first
+# one's checker instead of compiling it again: -DSHADESTEP_CHECKER_JS=build/wasm/checker.js.
 find_program(SHADESTEP_EMXX em++)
 option(SHADESTEP_PAGE "Compile the self-check page's checker to WebAssembly when em++ is found" ON)
+set(SHADESTEP_CHECKER_JS "" CACHE FILEPATH "A checker.js built already, embedded instead of compiling one")
 set(KATEX_DIR /usr/share/javascript/katex)
 set(PAGE_DEPENDS templates/page/page.js cmake/embed_page.cmake)
 set(CHECKER_JS "")
-if(SHADESTEP_PAGE AND SHADESTEP_EMXX)
-  file(GLOB WASM_SOURCES CONFIGURE_DEPENDS src/text/* src/math/* src/problem/* src/derive/* src/check/*
-       src/render/render_json.* wasm/*.cpp)
+if(SHADESTEP_CHECKER_JS)
+  get_filename_component(CHECKER_JS ${SHADESTEP_CHECKER_JS} ABSOLUTE)
+  list(APPEND PAGE_DEPENDS ${CHECKER_JS})
+elseif(SHADESTEP_PAGE AND SHADESTEP_EMXX)
   set(CHECKER_JS ${CMAKE_CURRENT_BINARY_DIR}/wasm/checker.js)
-  add_custom_command(
-    OUTPUT ${CHECKER_JS}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wasm/build ${CMAKE_CURRENT_SOURCE_DIR} ${CHECKER_JS}
-    DEPENDS ${WASM_SOURCES} wasm/build
-    COMMENT "Compiling the checker to WebAssembly (em++)"
-    VERBATIM)
+  include(wasm/checker.cmake)
   list(APPEND PAGE_DEPENDS ${CHECKER_JS})
 endif()
 if(EXISTS ${KATEX_DIR}/katex.min.js)
@@ -108,12 +128,26 @@ add_custom_command(
 # cli/main.cpp is the executable, the rest is the library.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
-add_library(shadestep_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP} ${EMBEDDED_PAGE_CPP})
-target_include_directories(shadestep_core PUBLIC src)
+# What compiling against the library needs (its headers, their libraries' headers): the unit
+# tests compile against this alone, so that they need not wait for the library to be built.
+add_library(shadestep_headers INTERFACE)
+target_include_directories(shadestep_headers INTERFACE src)
+target_compile_definitions(shadestep_headers INTERFACE SHADESTEP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(shadestep_headers INTERFACE ${FMT_TARGET} nlohmann_json::nlohmann_json CLI11::CLI11 PNG::PNG)
+add_library(shadestep_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
+target_link_libraries(shadestep_core PUBLIC shadestep_headers)
+# The third-party headers most sources include, parsed once (README, "Building"). Not CLI11:
+# its header defines objects whose code every source would then compile (4 s each).
+target_precompile_headers(shadestep_core PRIVATE <nlohmann/json.hpp> <fmt/format.h>)
+set_source_files_properties(${EMBEDDED_CPP} PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+# The page's assets (render/page.h's page_asset) in a library of their own, which everything
+# that links the core links after it: the core's sources then compile while the checker's
+# WebAssembly is being built, instead of waiting for it.
+add_library(shadestep_page_assets STATIC ${EMBEDDED_PAGE_CPP})
+target_include_directories(shadestep_page_assets PRIVATE src)
 # KaTeX's script holds bidirectional control characters in its strings, as it should.
-set_source_files_properties(${EMBEDDED_PAGE_CPP} PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-bidi-chars>")
-target_compile_definitions(shadestep_core PUBLIC SHADESTEP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(shadestep_core PUBLIC ${FMT_TARGET} nlohmann_json::nlohmann_json CLI11::CLI11 PNG::PNG)
+target_compile_options(shadestep_page_assets PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-bidi-chars>)
+target_link_libraries(shadestep_core INTERFACE shadestep_page_assets)
 
 add_executable(shadestep src/cli/main.cpp)
 target_link_libraries(shadestep PRIVATE shadestep_core)

@@ -5,15 +5,23 @@ find_program(NODE node REQUIRED)
 
 # Unit tests: one Catch2 binary, one file per unit (vec_test.cpp tests vec.h).
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(shadestep_tests main_test.cpp ${TEST_SOURCES})
-list(REMOVE_DUPLICATES TEST_SOURCES)
-target_link_libraries(shadestep_tests PRIVATE shadestep_core Catch2::Catch2)
-target_include_directories(shadestep_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # output_checks.h
+# The sources compile as an object library against the library's headers alone, from the
+# start of a build; the test binary links them once the library, the page's assets and the
+# executable (which the tests run) are built.
+add_library(shadestep_test_objects OBJECT main_test.cpp ${TEST_SOURCES})
+target_link_libraries(shadestep_test_objects PRIVATE shadestep_headers Catch2::Catch2)
+# Catch2 and the JSON and fmt headers, parsed once; not for main_test.cpp, Catch2's own
+# implementation, whose CATCH_CONFIG_MAIN must come before Catch2's header.
+target_precompile_headers(shadestep_test_objects PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <fmt/format.h>)
+set_source_files_properties(main_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+target_include_directories(shadestep_test_objects PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # output_checks.h
 # kainjow's Mustache, the engine render/templates.h replaced, is the oracle of templates_test.cpp.
 find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
-target_include_directories(shadestep_tests PRIVATE ${MUSTACHE_INCLUDE_DIR})
-target_compile_definitions(shadestep_tests PRIVATE
+target_include_directories(shadestep_test_objects PRIVATE ${MUSTACHE_INCLUDE_DIR})
+target_compile_definitions(shadestep_test_objects PRIVATE
   SHADESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADESTEP_BINARY="$<TARGET_FILE:shadestep>")
+add_executable(shadestep_tests $<TARGET_OBJECTS:shadestep_test_objects>)
+target_link_libraries(shadestep_tests PRIVATE shadestep_core Catch2::Catch2)
 add_dependencies(shadestep_tests shadestep)
 catch_discover_tests(shadestep_tests)
 # A test case's name with ";" becomes two ctest tests that run nothing (CMake splits lists there).

@@ -1,0 +1,58 @@
+# The self-check page's checker: shadestep's text/ math/ problem/ derive/ check/ and the JSON
+# of a value, compiled by Emscripten's em++ to one JavaScript file holding its WebAssembly
+# (CHECKER_JS, which CMakeLists.txt embeds in the page; included from there, so that the
+# outputs are in the directory of the target that depends on them). Each source is an object of its own, so
+# the build compiles them side by side with the rest, and again only when it or a header it
+# includes (its depfile) changes; the link alone runs em++'s optimiser.
+
+# Moodle's bank and responses, and the LaTeX report: not for the page's marking.
+set(wasm_sources "")
+foreach(dir text math problem derive check)
+  file(GLOB dir_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${dir}/*.cpp)
+  list(APPEND wasm_sources ${dir_sources})
+endforeach()
+list(REMOVE_ITEM wasm_sources ${PROJECT_SOURCE_DIR}/src/check/moodle_bank.cpp
+     ${PROJECT_SOURCE_DIR}/src/check/moodle_responses.cpp ${PROJECT_SOURCE_DIR}/src/check/render_check_latex.cpp)
+list(APPEND wasm_sources ${PROJECT_SOURCE_DIR}/src/render/render_json.cpp ${PROJECT_SOURCE_DIR}/wasm/checker_main.cpp)
+
+# Only the libraries' headers: -I/usr/include would put glibc's headers before emscripten's.
+set(include_dir ${PROJECT_BINARY_DIR}/wasm/include)
+file(MAKE_DIRECTORY ${include_dir})
+foreach(lib fmt nlohmann fast_float)
+  file(CREATE_LINK /usr/include/${lib} ${include_dir}/${lib} SYMBOLIC)
+endforeach()
+
+set(compile_flags -std=c++20 -O2 -fexceptions -DFMT_HEADER_ONLY "-DSHADESTEP_VERSION=\"page\"" -I${PROJECT_SOURCE_DIR}/src
+    -I${include_dir})
+# Through ccache too, when the C++ build uses it (CMakeLists.txt).
+set(emxx_wrapper "")
+if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE)
+  set(emxx_wrapper EM_COMPILER_WRAPPER=${SHADESTEP_CCACHE} CCACHE_BASEDIR=${PROJECT_SOURCE_DIR})
+endif()
+set(objects "")
+foreach(source ${wasm_sources})
+  file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${source})
+  set(object ${PROJECT_BINARY_DIR}/wasm/objects/${name}.o)
+  get_filename_component(object_dir ${object} DIRECTORY)
+  file(MAKE_DIRECTORY ${object_dir})
+  add_custom_command(
+    OUTPUT ${object}
+    COMMAND ${CMAKE_COMMAND} -E env ${emxx_wrapper} ${SHADESTEP_EMXX} ${compile_flags} -MD -MF ${object}.d -c ${source} -o ${object}
+    DEPENDS ${source}
+    DEPFILE ${object}.d
+    COMMENT "em++ ${name}"
+    VERBATIM)
+  list(APPEND objects ${object})
+endforeach()
+
+# Emscripten's JavaScript optimiser needs Debian's acorn (in /usr/share/nodejs).
+add_custom_command(
+  OUTPUT ${CHECKER_JS}
+  COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs ${SHADESTEP_EMXX} -O2 -fexceptions ${objects}
+          -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,node
+          -sEXPORTED_FUNCTIONS=_shadestep_load,_shadestep_mark -sEXPORTED_RUNTIME_METHODS=ccall -sMODULARIZE=1
+          -sEXPORT_NAME=ShadestepChecker -o ${CHECKER_JS}.tmp.js
+  COMMAND ${CMAKE_COMMAND} -E rename ${CHECKER_JS}.tmp.js ${CHECKER_JS}
+  DEPENDS ${objects}
+  COMMENT "Linking the checker's WebAssembly (em++)"
+  VERBATIM)
