@@ -7,11 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
-# ccache (Debian's, which scripts/setup installs) when it is there: a build of a tree compiled
-# before, in any folder, takes its objects from the cache. The precompiled headers need the
-# sloppiness (ccache's manual, "Precompiled headers"); base_dir makes paths in this tree
-# relative, so that another clone of it hits the same entries.
-# Each target's sources compiled in batches of 8, one file each (CMake's unity build): the
+# Each target's sources compiled 8 at a time as one file (CMake's unity build): the
 # headers' templates are then instantiated and compiled once a batch, not once a source
 # (README, "Building"). A change recompiles its batch; -DSHADESTEP_UNITY_BUILD=OFF compiles
 # each source alone. Names private to a source (anonymous namespaces) must be unique in
@@ -21,11 +17,13 @@ if(SHADESTEP_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
+# ccache (Debian's, which scripts/setup installs) when it is there: a build of a tree compiled
+# before, in any folder, takes its objects from the cache; base_dir makes the paths in this
+# tree relative, so that another clone of it (CI's) hits the same entries.
 find_program(SHADESTEP_CCACHE ccache)
 option(SHADESTEP_USE_CCACHE "Compile through ccache when it is found" ON)
 if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
-      CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} ${SHADESTEP_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} ${SHADESTEP_CCACHE})
 endif()
 
 option(SHADESTEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -136,10 +134,7 @@ target_compile_definitions(shadestep_headers INTERFACE SHADESTEP_VERSION="${PROJ
 target_link_libraries(shadestep_headers INTERFACE ${FMT_TARGET} nlohmann_json::nlohmann_json CLI11::CLI11 PNG::PNG)
 add_library(shadestep_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
 target_link_libraries(shadestep_core PUBLIC shadestep_headers)
-# The third-party headers most sources include, parsed once (README, "Building"). Not CLI11:
-# its header defines objects whose code every source would then compile (4 s each).
-target_precompile_headers(shadestep_core PRIVATE <nlohmann/json.hpp> <fmt/format.h>)
-set_source_files_properties(${EMBEDDED_CPP} PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(${EMBEDDED_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The page's assets (render/page.h's page_asset) in a library of their own, which everything
 # that links the core links after it: the core's sources then compile while the checker's
 # WebAssembly is being built, instead of waiting for it.

@@ -10,10 +10,9 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # executable (which the tests run) are built.
 add_library(shadestep_test_objects OBJECT main_test.cpp ${TEST_SOURCES})
 target_link_libraries(shadestep_test_objects PRIVATE shadestep_headers Catch2::Catch2)
-# Catch2 and the JSON and fmt headers, parsed once; not for main_test.cpp, Catch2's own
-# implementation, whose CATCH_CONFIG_MAIN must come before Catch2's header.
-target_precompile_headers(shadestep_test_objects PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <fmt/format.h>)
-set_source_files_properties(main_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+# main_test.cpp, Catch2's own implementation, alone: its CATCH_CONFIG_MAIN must come before
+# Catch2's header.
+set_source_files_properties(main_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(shadestep_test_objects PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # output_checks.h
 # kainjow's Mustache, the engine render/templates.h replaced, is the oracle of templates_test.cpp.
 find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)

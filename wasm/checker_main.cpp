@@ -1,4 +1,4 @@
-// The self-check page's checker: shadestep's own check/ compiled to WebAssembly (wasm/build),
+// The self-check page's checker: shadestep's own check/ compiled to WebAssembly (wasm/checker.cmake),
 // called from the page's JavaScript with ccall. Each entry takes JSON text and returns JSON
 // text, {"error": message} for bad input, so the page marks exactly as `shadestep check
 // --format json` does: the same Marker, the same check_json.
