@@ -19,6 +19,9 @@ find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 target_include_directories(shadestep_test_objects PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(shadestep_test_objects PRIVATE
   SHADESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADESTEP_BINARY="$<TARGET_FILE:shadestep>")
+# The tests' own code, assertions and fixtures, at -O1, which compiles in 60 % of the time
+# of -O2 (README, "Building"); the library they test is compiled as it ships.
+target_compile_options(shadestep_test_objects PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
 add_executable(shadestep_tests $<TARGET_OBJECTS:shadestep_test_objects>)
 target_link_libraries(shadestep_tests PRIVATE shadestep_core Catch2::Catch2)
 add_dependencies(shadestep_tests shadestep)

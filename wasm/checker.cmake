@@ -24,10 +24,24 @@ endforeach()
 
 set(compile_flags -std=c++20 -O2 -fexceptions -DFMT_HEADER_ONLY "-DSHADESTEP_VERSION=\"page\"" -I${PROJECT_SOURCE_DIR}/src
     -I${include_dir})
+# em++ compiles a source by running its clang with flags of its own, which `em++ --cflags`
+# prints: the sources are compiled by that clang with those flags, which makes the same
+# objects without starting em++'s Python for each (half a second a source).
+execute_process(COMMAND ${SHADESTEP_EMXX} --cflags ${compile_flags} OUTPUT_VARIABLE em_cflags
+                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+separate_arguments(em_cflags UNIX_COMMAND "${em_cflags}")
+execute_process(COMMAND em-config LLVM_ROOT OUTPUT_VARIABLE em_llvm OUTPUT_STRIP_TRAILING_WHITESPACE
+                COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND em-config CLANG_ADD_VERSION OUTPUT_VARIABLE em_clang_version OUTPUT_STRIP_TRAILING_WHITESPACE
+                COMMAND_ERROR_IS_FATAL ANY)
+set(em_clang ${em_llvm}/clang++)
+if(em_clang_version)
+  set(em_clang ${em_clang}-${em_clang_version})
+endif()
 # Through ccache too, when the C++ build uses it (CMakeLists.txt).
-set(emxx_wrapper "")
+set(em_launcher "")
 if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE)
-  set(emxx_wrapper EM_COMPILER_WRAPPER=${SHADESTEP_CCACHE} CCACHE_BASEDIR=${PROJECT_SOURCE_DIR})
+  set(em_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${SHADESTEP_CCACHE})
 endif()
 set(objects "")
 foreach(source ${wasm_sources})
@@ -37,7 +51,7 @@ foreach(source ${wasm_sources})
   file(MAKE_DIRECTORY ${object_dir})
   add_custom_command(
     OUTPUT ${object}
-    COMMAND ${CMAKE_COMMAND} -E env ${emxx_wrapper} ${SHADESTEP_EMXX} ${compile_flags} -MD -MF ${object}.d -c ${source} -o ${object}
+    COMMAND ${em_launcher} ${em_clang} ${em_cflags} ${compile_flags} -MD -MF ${object}.d -c ${source} -o ${object}
     DEPENDS ${source}
     DEPFILE ${object}.d
     COMMENT "em++ ${name}"
