@@ -25,9 +25,10 @@ endforeach()
 set(compile_flags -std=c++20 -O2 -fexceptions -DFMT_HEADER_ONLY "-DSHADESTEP_VERSION=\"page\"" -I${PROJECT_SOURCE_DIR}/src
     -I${include_dir})
 # em++ compiles a source by running its clang with flags of its own, which `em++ --cflags`
-# prints: the sources are compiled by that clang with those flags, which makes the same
-# objects without starting em++'s Python for each (half a second a source).
-execute_process(COMMAND ${SHADESTEP_EMXX} --cflags ${compile_flags} OUTPUT_VARIABLE em_cflags
+# prints (followed by the flags it was given, of which only -fexceptions changes its own): the
+# sources are compiled by that clang with those flags, which makes the same objects without
+# starting em++'s Python for each (half a second a source).
+execute_process(COMMAND ${SHADESTEP_EMXX} --cflags -fexceptions OUTPUT_VARIABLE em_cflags
                 OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
 separate_arguments(em_cflags UNIX_COMMAND "${em_cflags}")
 execute_process(COMMAND em-config LLVM_ROOT OUTPUT_VARIABLE em_llvm OUTPUT_STRIP_TRAILING_WHITESPACE
@@ -54,7 +55,7 @@ foreach(source ${wasm_sources})
     COMMAND ${em_launcher} ${em_clang} ${em_cflags} ${compile_flags} -MD -MF ${object}.d -c ${source} -o ${object}
     DEPENDS ${source}
     DEPFILE ${object}.d
-    COMMENT "em++ ${name}"
+    COMMENT "Compiling ${name} to WebAssembly"
     VERBATIM)
   list(APPEND objects ${object})
 endforeach()
