@@ -23,7 +23,8 @@ endif()
 find_program(SHADESTEP_CCACHE ccache)
 option(SHADESTEP_USE_CCACHE "Compile through ccache when it is found" ON)
 if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} ${SHADESTEP_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} CCACHE_DEPEND=true
+      ${SHADESTEP_CCACHE})
 endif()
 
 option(SHADESTEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -135,6 +136,12 @@ target_link_libraries(shadestep_headers INTERFACE ${FMT_TARGET} nlohmann_json::n
 add_library(shadestep_core STATIC ${CORE_SOURCES} ${EMBEDDED_CPP})
 target_link_libraries(shadestep_core PUBLIC shadestep_headers)
 set_source_files_properties(${EMBEDDED_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+if(SHADESTEP_UNITY_BUILD)
+  # To GCC a batch is one large unit, whose growth by inlining it then caps (large-unit-insns,
+  # 10,000 by default), so that the library's batches ran 3 % more instructions than its
+  # sources compiled alone; lifted, 5 % fewer (README, "Building").
+  target_compile_options(shadestep_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:--param=large-unit-insns=1000000>)
+endif()
 # The page's assets (render/page.h's page_asset) in a library of their own, which everything
 # that links the core links after it: the core's sources then compile while the checker's
 # WebAssembly is being built, instead of waiting for it.

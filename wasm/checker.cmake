@@ -42,7 +42,7 @@ endif()
 # Through ccache too, when the C++ build uses it (CMakeLists.txt).
 set(em_launcher "")
 if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE)
-  set(em_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${SHADESTEP_CCACHE})
+  set(em_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_DEPEND=true ${SHADESTEP_CCACHE})
 endif()
 set(objects "")
 foreach(source ${wasm_sources})
