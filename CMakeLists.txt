@@ -17,9 +17,11 @@ if(SHADESTEP_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
-# ccache (Debian's, which scripts/setup installs) when it is there: a build of a tree compiled
-# before, in any folder, takes its objects from the cache; base_dir makes the paths in this
-# tree relative, so that another clone of it (CI's) hits the same entries.
+# ccache (Debian's, which scripts/setup installs) when it is there, in depend mode (the
+# compiler's depfile, no preprocessing on a miss): a build folder built again takes its
+# objects from the cache. base_dir makes paths in this tree relative, which lets the checker's
+# WebAssembly objects hit from another clone too; a unity batch names its sources by their
+# absolute paths, so the C++ objects hit only in the same folder (README, "Building").
 find_program(SHADESTEP_CCACHE ccache)
 option(SHADESTEP_USE_CCACHE "Compile through ccache when it is found" ON)
 if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
