@@ -1,9 +1,9 @@
 # The self-check page's checker: shadestep's text/ math/ problem/ derive/ check/ and the JSON
-# of a value, compiled by Emscripten's em++ to one JavaScript file holding its WebAssembly
-# (CHECKER_JS, which CMakeLists.txt embeds in the page; included from there, so that the
-# outputs are in the directory of the target that depends on them). Each source is an object of its own, so
-# the build compiles them side by side with the rest, and again only when it or a header it
-# includes (its depfile) changes; the link alone runs em++'s optimiser.
+# of a value, compiled to WebAssembly and linked by Emscripten's em++ into one JavaScript
+# file (CHECKER_JS, which CMakeLists.txt embeds in the page; included from there, so that
+# the outputs are in the directory of the target that depends on them). Each source is an
+# object of its own, compiled beside the rest of the build, and again only when it or a
+# header it includes (its depfile) changes; the link alone runs em++'s optimiser.
 
 # Moodle's bank and responses, and the LaTeX report: not for the page's marking.
 set(wasm_sources "")
@@ -39,11 +39,8 @@ set(em_clang ${em_llvm}/clang++)
 if(em_clang_version)
   set(em_clang ${em_clang}-${em_clang_version})
 endif()
-# Through ccache too, when the C++ build uses it (CMakeLists.txt).
-set(em_launcher "")
-if(SHADESTEP_USE_CCACHE AND SHADESTEP_CCACHE)
-  set(em_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_DEPEND=true ${SHADESTEP_CCACHE})
-endif()
+# Through the C++ build's launcher (ccache, CMakeLists.txt), when it has one.
+set(em_launcher ${CMAKE_CXX_COMPILER_LAUNCHER})
 set(objects "")
 foreach(source ${wasm_sources})
   file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${source})
