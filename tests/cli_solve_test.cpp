@@ -204,3 +204,37 @@ TEST_CASE("solve --out-dir writes one output per problem and skips a bad one by 
         "shadestep: --out-dir writes one file per problem; -o writes them all into one: give one of them\n");
   fs::remove_all(dir);
 }
+
+// Issue 28: problems/diamond-lamp-and-eye.json (a point light and an eye position) with its
+// face named by its corners' vertices, as the README suggests, stopped every command with
+// "internal error: no position for the point A" (exit 3): the first corner's position is
+// quantity 0, which also meant "none".
+TEST_CASE("a face named by its vertices works with a point light and an eye position in every command",
+          "[cli][regression]") {
+  shadestep::testing::TempDir dir;
+  std::ifstream in(SHADESTEP_SOURCE_DIR "/problems/diamond-lamp-and-eye.json");
+  nlohmann::json p = nlohmann::json::parse(in);
+  p["faces"] = nlohmann::json::parse(R"([{"name": "F", "vertices": ["A", "B", "C", "D"]}])");
+  const std::string problem = dir.write("diamond.json", p.dump());
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"--part", "statement"}, {"--format", "moodle"}, {"--format", "json"}}) {
+    std::vector<std::string> args{problem};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = run_solve(args);
+    INFO(r.err);
+    CHECK(r.status == 0);
+  }
+  // The corners A, B, C, D lie in z = 0, counter-clockwise from the front: Newell's normal is
+  // along +z, as the face's given normal (0, 0, 1) was, so every result is the original's.
+  const CliResult by_names = run_solve({problem, "--format", "json"});
+  const CliResult given = run_solve({SHADESTEP_SOURCE_DIR "/problems/diamond-lamp-and-eye.json", "--format", "json"});
+  REQUIRE(by_names.status == 0);
+  REQUIRE(given.status == 0);
+  CHECK(nlohmann::json::parse(by_names.out)["results"] == nlohmann::json::parse(given.out)["results"]);
+  // vary over it as a template, and check of its own key.
+  p["vary"] = nlohmann::json::parse(R"({"/lights/0/intensity": {"int": [1, 3]}})");
+  const CliResult varied =
+      shadestep::testing::run({"vary", dir.write("t.json", p.dump()), "--count", "2", "--out-dir", dir.file("v")});
+  INFO(varied.err);
+  CHECK(varied.status == 0);
+}

@@ -85,6 +85,35 @@ TEST_CASE("an eye position gives V and V-hat at each point", "[point-light]") {
   CHECK(forms(d, "gouraud.RdotV_A").symbolic == "\\hat{R}_{A} \\cdot \\hat{V}_{A}");
 }
 
+// Issue 28: the first corner's position is quantity 0, which once also meant "no position",
+// so a face named by its corners with a point light or an eye position stopped with
+// "internal error: no position for the point A".
+TEST_CASE("a face named by its vertices, with a point light and an eye position", "[point-light][regression]") {
+  json j = placed();
+  j["faces"][0] = {{"name", "1"}, {"vertices", {"A", "B", "C"}}};  // Newell: (0,0,16), so N̂ = k̂ as before
+  j.erase("viewer");
+  j["eye"] = {4, 0, 3};
+  const Derivation d = solve(parse(j));
+  // At A: L̂ = k̂ (the light overhead), N̂·L̂ = 1, R̂ = k̂; V = (4, 0, 3), V̂ = (0.8, 0, 0.6),
+  // R̂·V̂ = 0.6: I_A = 0.1 + 10 (0.5 + 0.4 · 0.6³) = 0.1 + 10 (0.5864) = 5.964.
+  CHECK(value_of(d, "gouraud.I_A") == Approx(5.964).margin(1e-12));
+  // At B: L = (−4, 0, 3), L̂ = (−0.8, 0, 0.6), N̂·L̂ = 0.6, R̂ = (0.8, 0, 0.6); V = (0, 0, 3),
+  // V̂ = k̂, R̂·V̂ = 0.6: I_B = 0.1 + 10 (0.3 + 0.0864) = 3.964.
+  CHECK(value_of(d, "gouraud.I_B") == Approx(3.964).margin(1e-12));
+  // Flat shading lights the centroid (4/3, 4/3, 0), Phong P itself: both are worked.
+  CHECK(d.result(Technique::Flat));
+  CHECK(d.result(Technique::Phong));
+  // Each light alone too: a light at infinity with the eye's position, and a point light
+  // with the eye at infinity.
+  json at_infinity = j;
+  at_infinity["lights"][0] = {{"direction", {0, 0, 1}}, {"intensity", 10}};
+  CHECK(value_of(solve(parse(at_infinity)), "gouraud.I_A") == Approx(5.964).margin(1e-12));
+  json eye_at_infinity = j;
+  eye_at_infinity.erase("eye");
+  eye_at_infinity["viewer"] = {0, 0, 1};
+  CHECK(value_of(solve(parse(eye_at_infinity)), "gouraud.I_A") == Approx(9.1).margin(1e-12));
+}
+
 TEST_CASE("attenuation 1/(a0 + a1 d + a2 d²) is a step of its own, capped at 1 when asked", "[point-light]") {
   json j = placed();
   j["attenuation"] = {{"a0", 0.5}, {"a1", 0.1}, {"a2", 0.02}};

@@ -128,8 +128,8 @@ std::optional<Marker::Mistaken> Marker::make_mistaken(Mistake m, Mistake also) c
   Mistaken made{m,
                 also,
                 std::move(*w),
-                std::vector<QuantityId>(count, kNone),
-                std::vector<QuantityId>(d.quantities().size(), kNone),
+                std::vector<MaybeQuantity>(count),
+                std::vector<MaybeQuantity>(d.quantities().size()),
                 std::vector<char>(count, 0),
                 std::vector<char>(count, 0),
                 {},
@@ -174,15 +174,15 @@ std::optional<Marker::Mistaken> Marker::make_mistaken(Mistake m, Mistake also) c
     made.above_start[q] = static_cast<QuantityId>(made.above.size());
     if (!made.affected[q]) continue;
     std::fill(seen.begin(), seen.end(), 0);
-    todo.assign(1, made.from_key[q]);
+    todo.assign(1, *made.from_key[q]);
     while (!todo.empty()) {
       const QuantityId at = todo.back();
       todo.pop_back();
       const Step* s = d.step_of(at);
       if (seen[at] || !s) continue;
       seen[at] = 1;
-      const QuantityId k = made.to_key[at];
-      if (at != made.from_key[q] && k != kNone && made.affected[k]) made.above.push_back(k);
+      const MaybeQuantity k = made.to_key[at];
+      if (at != made.from_key[q] && k && made.affected[*k]) made.above.push_back(*k);
       for (QuantityId r : references(d.pool(), s->formula)) todo.push_back(r);
     }
   }
@@ -263,12 +263,12 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
 }
 
 std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivation& shape,
-                                             const std::vector<QuantityId>* from_key,
+                                             const std::vector<MaybeQuantity>* from_key,
                                              const SolveOptions& options) const {
   std::vector<const Value*> at(shape.quantities().size(), nullptr);
   for (const auto& [q, v] : bound) {
-    const QuantityId own = from_key ? (*from_key)[q] : q;
-    if (own != kNone) at[own] = &v;
+    const MaybeQuantity own = from_key ? (*from_key)[q] : q;
+    if (own) at[*own] = &v;
   }
   auto n = rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()));
   if (!n) return std::nullopt;
@@ -278,7 +278,7 @@ std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivatio
   return s;
 }
 
-Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std::vector<QuantityId>* from_key,
+Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std::vector<MaybeQuantity>* from_key,
                           const SolveOptions& options) const {
   const bool natural = options.mistake == Mistake::None && options.also == Mistake::None;
   if (shape) {
@@ -312,10 +312,9 @@ Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std
   s.natural = own_natural.get();
   if (!bound.empty() && resolved_.size() < kResolvedKept) {  // kept for the students after
     Resolved r{options.mistake,       options.also,      options.carry,
-               options.decimals,      std::move(solved), std::vector<QuantityId>(key_.quantities().size(), kNone),
+               options.decimals,      std::move(solved), std::vector<MaybeQuantity>(key_.quantities().size()),
                std::move(own_natural)};
-    for (QuantityId q = 0; q < key_.quantities().size(); ++q)
-      r.from_key[q] = r.d->find(key_.quantity(q).name).value_or(kNone);
+    for (QuantityId q = 0; q < key_.quantities().size(); ++q) r.from_key[q] = r.d->find(key_.quantity(q).name);
     resolved_.push_back(std::move(r));
   } else {
     s.solved = std::move(solved);
@@ -347,7 +346,7 @@ std::optional<Marker::Worked> Marker::try_work(const Bound& bound, Mistake m, Mi
   options.mistake = m;
   options.also = also;
   const Derivation* d = none ? &key_ : shape ? &shape->worked.d() : nullptr;
-  const std::vector<QuantityId>* from_key = none || !shape ? nullptr : &shape->from_key;
+  const std::vector<MaybeQuantity>* from_key = none || !shape ? nullptr : &shape->from_key;
   try {
     w.main = side(bound, d, from_key, options);
   } catch (const InputError&) {
@@ -487,8 +486,8 @@ bool Marker::may_explain(const Mistaken& mk, QuantityId q, const std::vector<con
                          std::vector<char>& seen, std::vector<QuantityId>& todo) const {
   if (!mk.affected[q]) return false;
   const Derivation& d = mk.worked.d();
-  const QuantityId start = mk.from_key[q];
-  const auto handed = [&](QuantityId own) { return mk.to_key[own] != kNone && answer[mk.to_key[own]]; };
+  const QuantityId start = *mk.from_key[q];
+  const auto handed = [&](QuantityId own) { return mk.to_key[own] && answer[*mk.to_key[own]]; };
   // Through the steps q reads that were not handed in: does a rewrite act there? (Only the
   // steps from which one built with the mistake can be reached are walked.)
   bool acts = d.step_of(start)->mistaken;

@@ -147,7 +147,6 @@ class Marker {
   std::vector<MistakenValue> mistaken_values(const std::string& id) const;
 
  private:
-  static constexpr QuantityId kNone = ~QuantityId{0};
   // A student's answers, by the key's QuantityId.
   using Bound = std::vector<std::pair<QuantityId, Value>>;
   // One side of a worked derivation: trees and their numbers. The trees are those of a
@@ -173,7 +172,7 @@ class Marker {
     mutable std::optional<std::optional<Side>> hand;
     const Bound* bound = nullptr;
     const Derivation* shape = nullptr;
-    const std::vector<QuantityId>* from_key = nullptr;
+    const std::vector<MaybeQuantity>* from_key = nullptr;
     SolveOptions by_hand;
     Tolerance tolerance;
     bool keep_values = false;  // the key's own (no student's numbers bound in)
@@ -188,14 +187,14 @@ class Marker {
     const Value& value(QuantityId q) const { return main.n.value[q]; }
   };
   // A mistake's shape (or a pair's): the key with it made, on the key's own numbers; for each
-  // of the key's quantities its own (kNone when it has none), whether the mistake can change
+  // of the key's quantities its own (none when it has none), whether the mistake can change
   // it (a student's value for any other step is never explained by it, so the derivation on
   // their numbers need not be worked out), and whether it does change its value beyond what
   // is accepted; and for each of its own quantities the key's.
   struct Mistaken {
     Mistake mistake, also = Mistake::None;
     Worked worked;
-    std::vector<QuantityId> from_key, to_key;
+    std::vector<MaybeQuantity> from_key, to_key;
     std::vector<char> affected, changes;
     // What may_explain walks, found once: what each of its own quantities' formula reads from
     // which a step built with the mistake can be reached, refs[ref_start[q] … ref_start[q + 1]);
@@ -217,12 +216,12 @@ class Marker {
                                  const Tolerance& tolerance, bool inner = true) const;
   // Shape's trees worked on `bound` (by the key's QuantityId; from_key maps them to the
   // shape's own, null: the key's shape): nothing when a choice goes the other way.
-  std::optional<Side> on_shape(const Bound& bound, const Derivation& shape, const std::vector<QuantityId>* from_key,
+  std::optional<Side> on_shape(const Bound& bound, const Derivation& shape, const std::vector<MaybeQuantity>* from_key,
                                const SolveOptions& options) const;
   // One side: options.carry and options.decimals say how it carries; with a shape, its
   // trees are worked first, from_key mapping the key's quantities to its own (null: the
   // key's shape). Throws InputError when the solver does.
-  Side side(const Bound& bound, const Derivation* shape, const std::vector<QuantityId>* from_key,
+  Side side(const Bound& bound, const Derivation* shape, const std::vector<MaybeQuantity>* from_key,
             const SolveOptions& options) const;
   // w worked as by hand (null when the rounded numbers make a step impossible).
   const Side* hand_of(const Worked& w) const;
@@ -294,7 +293,7 @@ class Marker {
     std::optional<Carry> carry;
     std::optional<int> decimals;
     std::unique_ptr<const Derivation> d;
-    std::vector<QuantityId> from_key;
+    std::vector<MaybeQuantity> from_key;
     std::unique_ptr<const Ranges> natural;  // without a mistake
   };
   static constexpr size_t kResolvedKept = 64;

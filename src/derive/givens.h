@@ -19,11 +19,11 @@ namespace shadestep {
 // and the weights its interpolations follow (the linear ones for a point placed by coordinates).
 struct ShadedPoint {
   const SamplePoint* point = nullptr;
-  size_t index = 0;                // its place among the points
-  QuantityId u = 0, w = 0, t = 0;  // AQ/AB, BR/BC, QP/QR: given, or found from where P is (placement.h)
+  size_t index = 0;       // its place among the points
+  MaybeQuantity u, w, t;  // AQ/AB, BR/BC, QP/QR: given, or found from where P is (placement.h)
   // P = αA + βB + γC (barycentric or centroid): the weights, given, in the order of
-  // point->triangle; the techniques interpolate in one step with them, and u, w, t are 0.
-  std::array<QuantityId, 3> weight{};
+  // point->triangle; the techniques interpolate in one step with them, and u, w, t are none.
+  std::array<MaybeQuantity, 3> weight{};
   bool say_linear = false;  // its interpolations say that the notes' weights do not apply
   Weights weights = Weights::Linear;
   // With several points: the point each vertex was first lit for, so that a later point can
@@ -34,22 +34,23 @@ struct ShadedPoint {
 };
 
 struct Givens {
-  std::vector<QuantityId> Lhat, Il;        // per light: the unit vector towards it (0 for a point light), its intensity
-  std::vector<QuantityId> light_position;  // per light: where a point light is (0 for a light at infinity)
-  QuantityId Vhat = 0;                     // the unit vector towards the eye at infinity (with a specular term)
-  QuantityId eye = 0;                      // or the eye's position
-  QuantityId Ia = 0, ka = 0, kd = 0, ks = 0, n = 0, d = 0, K = 0;
-  QuantityId a0 = 0, a1 = 0, a2 = 0;           // attenuation by the distance to a point light, when given
+  std::vector<MaybeQuantity> Lhat;            // per light: the unit vector towards it (none for a point light)
+  std::vector<QuantityId> Il;                 // per light: its intensity
+  std::vector<MaybeQuantity> light_position;  // per light: where a point light is (none for a light at infinity)
+  MaybeQuantity Vhat;                         // the unit vector towards the eye at infinity (with a specular term)
+  MaybeQuantity eye;                          // or the eye's position
+  QuantityId Ia = 0, ka = 0, kd = 0, ks = 0, n = 0;
+  MaybeQuantity d, K, a0, a1, a2;              // attenuation: by d + K, or by the distance to a point light
   std::map<std::string, QuantityId> position;  // a vertex's position, where the problem needs positions
   std::vector<ShadedPoint> points;             // the points of the polygon, in the order of the problem
   std::map<std::string, QuantityId> normal;    // a face's normal (given or by Newell) or a vertex's given normal
   bool specular = true;                        // a specular term, not zero in every channel
   bool blinn = false;                          // the specular term by Blinn's halfway vector
 
-  // The position of vertex `name` (or of the single point), or 0 when the problem needs none.
-  QuantityId position_of(const std::string& name) const {
+  // The position of vertex `name` (or of the single point), or none when the problem needs none.
+  MaybeQuantity position_of(const std::string& name) const {
     const auto it = position.find(name);
-    return it == position.end() ? 0 : it->second;
+    return it == position.end() ? std::nullopt : MaybeQuantity(it->second);
   }
 };
 

@@ -53,14 +53,14 @@ QuantityId shade_gouraud(DerivationBuilder& b, const Problem& p, const Givens& g
       [&](const EdgePoint& e, const std::string& ratio_words) {
         return fmt::format(
             "{} lies on edge {}{} with {} = {}; its intensity is interpolated from those at {} and {}{}.", e.name,
-            e.from, e.to, ratio_words, ratio_text(b, p, s, e.pointer + "/ratio", e.ratio, &e == &Q ? at.u : at.w),
+            e.from, e.to, ratio_words, ratio_text(b, p, s, e.pointer + "/ratio", e.ratio, *(&e == &Q ? at.u : at.w)),
             e.from, e.to, found_for(at, e.from, e.to));
       },
       [&](const std::string& span_words) {
         return fmt::format(
             "{} lies on the scan line {}{} with {} = {}; its intensity is interpolated from those at "
             "{} and {}.",
-            P, Q.name, R.name, span_words, ratio_text(b, p, s, s.pointer + "/span_ratio", s.span_ratio, at.t), Q.name,
+            P, Q.name, R.name, span_words, ratio_text(b, p, s, s.pointer + "/span_ratio", s.span_ratio, *at.t), Q.name,
             R.name);
       }};
   return interpolate_along_scan_line(b, at, intensities);

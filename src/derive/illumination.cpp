@@ -92,12 +92,12 @@ class ModelSteps {
   struct Direction {
     QuantityId L;
     std::string symbol;
-    QuantityId distance = 0;  // to a point light
+    MaybeQuantity distance;  // to a point light
   };
   Direction light_direction(size_t k, int light, const std::string& words, const std::string& sub);
   ExprId specular_cosine(QuantityId L, QuantityId NdotL, bool lit, int light, const std::string& words,
                          const std::string& sub);
-  ExprId light_factor(size_t k, int light, QuantityId distance, const std::string& words, const std::string& sub);
+  ExprId light_factor(size_t k, int light, MaybeQuantity distance, const std::string& words, const std::string& sub);
 
   StepId id(Kind kind, int light) const { return StepId{at_.technique, kind, at_.place, at_.label, light}; }
   // In a problem in colour every intensity is one, even where all its factors are numbers.
@@ -110,7 +110,7 @@ class ModelSteps {
   ExprPool& e_;
   const std::string point_;
   const bool colour_;
-  QuantityId Vhat_ = 0;
+  MaybeQuantity Vhat_;
   std::string Vsym_ = "\\hat{V}";
   std::vector<QuantityId> said_;  // the cosines whose clamps a remark has explained
 };
@@ -121,7 +121,7 @@ void ModelSteps::eye_direction() {
   if (!g_.specular || !g_.eye) return;
   const QuantityId V = b_.step(
       id(Kind::V, 0), fmt::format("The vector {} towards the eye: the eye's position less the point's.", at_.where),
-      q::subscript("V", point_), e_.sub(e_.ref(g_.eye), e_.ref(at_.position)));
+      q::subscript("V", point_), e_.sub(e_.ref(*g_.eye), e_.ref(*at_.position)));
   require_apart(b_, p_, V, "/eye", "the eye", "at " + at_.label + " itself");
   Vsym_ = q::subscript("\\hat{V}", point_);
   Vhat_ = b_.step(id(Kind::Vhat, 0), "The unit vector towards the eye: that vector divided by its length.", Vsym_,
@@ -133,7 +133,7 @@ void ModelSteps::eye_direction() {
 void ModelSteps::say_if_eye_behind() {
   if (!g_.specular || !Vhat_) return;
   const Value& N = b_.so_far().carried(at_.normal);
-  const Value& V = b_.so_far().carried(Vhat_);
+  const Value& V = b_.so_far().carried(*Vhat_);
   const double NdotV = N[0] * V[0] + N[1] * V[1] + N[2] * V[2];
   if (!(NdotV < 0)) return;
   b_.remark(fmt::format(
@@ -145,12 +145,12 @@ void ModelSteps::say_if_eye_behind() {
 
 ModelSteps::Direction ModelSteps::light_direction(size_t k, int light, const std::string& words,
                                                   const std::string& sub) {
-  if (p_.lights[k].at_infinity()) return {g_.Lhat[k], q::Lhat_symbol(p_, k)};
+  if (p_.lights[k].at_infinity()) return {*g_.Lhat[k], q::Lhat_symbol(p_, k)};
   // A point light: its direction and distance differ from point to point.
   const QuantityId Lvec =
       b_.step(id(Kind::L, light),
               fmt::format("The vector {} towards {}: the light's position less the point's.", at_.where, words),
-              q::subscript("L", sub), e_.sub(e_.ref(g_.light_position[k]), e_.ref(at_.position)));
+              q::subscript("L", sub), e_.sub(e_.ref(*g_.light_position[k]), e_.ref(*at_.position)));
   require_apart(b_, p_, Lvec, p_.lights[k].pointer + "/position", words, "at " + at_.label + " itself");
   const QuantityId distance = b_.step(
       id(Kind::Dist, light), fmt::format("The distance from {} to {}: the length of that vector.", at_.label, words),
@@ -168,7 +168,7 @@ ExprId ModelSteps::specular_cosine(QuantityId L, QuantityId NdotL, bool lit, int
                                    const std::string& sub) {
   if (g_.blinn) {
     // Blinn: Ĥ = (L̂ + V̂)/|L̂ + V̂|, halfway between the light and the eye, and N̂·Ĥ.
-    const ExprId halfway = e_.unit(e_.add({e_.ref(L), e_.ref(Vhat_)}));
+    const ExprId halfway = e_.unit(e_.add({e_.ref(L), e_.ref(*Vhat_)}));
     if (!lit) return e_.dot(e_.ref(at_.normal), halfway);
     const QuantityId H = b_.step(
         id(Kind::H, light),
@@ -183,7 +183,7 @@ ExprId ModelSteps::specular_cosine(QuantityId L, QuantityId NdotL, bool lit, int
   // Phong: R̂ = 2(N̂·L̂)N̂ − L̂, the light mirrored about the normal, and R̂·V̂.
   const std::string Rsym = q::subscript("\\hat{R}", sub);
   const ExprId mirrored = e_.sub(e_.mul({e_.num(2), e_.ref(NdotL), e_.ref(at_.normal)}), e_.ref(L));
-  if (!lit) return e_.dot(mirrored, e_.ref(Vhat_));
+  if (!lit) return e_.dot(mirrored, e_.ref(*Vhat_));
   const QuantityId R =
       b_.step(id(Kind::R, light),
               fmt::format("The direction in which {} is reflected {}: the light vector mirrored about the normal.",
@@ -192,26 +192,26 @@ ExprId ModelSteps::specular_cosine(QuantityId L, QuantityId NdotL, bool lit, int
   return e_.ref(b_.step(
       id(Kind::RdotV, light),
       fmt::format("The cosine of the angle between the reflected ray and the direction of the eye {}.", at_.where),
-      Rsym + " \\cdot " + Vsym_, e_.dot(e_.ref(R), e_.ref(Vhat_)), true));
+      Rsym + " \\cdot " + Vsym_, e_.dot(e_.ref(R), e_.ref(*Vhat_)), true));
 }
 
 // What light k brings to the point: I_l itself when the problem gives no attenuation,
 // I_l/(d + K) as the notes have it, or f I_l with Hearn and Baker's attenuation by the
 // distance, capped at 1 when the problem says so.
-ExprId ModelSteps::light_factor(size_t k, int light, QuantityId distance, const std::string& words,
+ExprId ModelSteps::light_factor(size_t k, int light, MaybeQuantity distance, const std::string& words,
                                 const std::string& sub) {
   if (p_.attenuation.form == Attenuation::Form::None) return e_.ref(g_.Il[k]);
   if (p_.attenuation.form == Attenuation::Form::Notes)
-    return e_.div(e_.ref(g_.Il[k]), e_.add({e_.ref(g_.d), e_.ref(g_.K)}));
+    return e_.div(e_.ref(g_.Il[k]), e_.add({e_.ref(*g_.d), e_.ref(*g_.K)}));
   const Attenuation& a = p_.attenuation;
-  const ExprId d = e_.ref(distance);
+  const ExprId d = e_.ref(distance.value());
   const ExprId f = e_.div(
-      e_.num(1), e_.add({e_.ref(g_.a0), e_.mul({e_.ref(g_.a1), d}), e_.mul({e_.ref(g_.a2), e_.pow(d, e_.num(2))})}));
+      e_.num(1), e_.add({e_.ref(*g_.a0), e_.mul({e_.ref(*g_.a1), d}), e_.mul({e_.ref(*g_.a2), e_.pow(d, e_.num(2))})}));
   const QuantityId fq = b_.step(id(Kind::f, light),
                                 fmt::format("The attenuation of {} over the distance {}{}.", words,
                                             math(q::subscript("d", sub)), a.clamp ? ", never more than 1" : ""),
                                 q::subscript("f", sub), a.clamp ? e_.min1(f) : f);
-  const double dv = b_.so_far().carried(distance).num(), unclamped = 1 / (a.a0 + a.a1 * dv + a.a2 * dv * dv);
+  const double dv = b_.so_far().carried(*distance).num(), unclamped = 1 / (a.a0 + a.a1 * dv + a.a2 * dv * dv);
   if (a.clamp && unclamped > 1) {
     b_.remark(fmt::format("The formula gives more than 1 ({}), so the factor is capped at 1.",
                           format_fixed(unclamped, b_.so_far().decimals())));

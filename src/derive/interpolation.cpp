@@ -44,7 +44,7 @@ QuantityId interpolate_along_scan_line(DerivationBuilder& b, const ShadedPoint& 
                            at_vertex(edge.to),
                            edge.from,
                            edge.to,
-                           i == 0 ? at.u : at.w,
+                           *(i == 0 ? at.u : at.w),
                            ratio_words,
                            i == 0 && at.index == 0});
   }
@@ -58,7 +58,7 @@ QuantityId interpolate_along_scan_line(DerivationBuilder& b, const ShadedPoint& 
                       ends[1],
                       Q.name,
                       R.name,
-                      at.t,
+                      *at.t,
                       span_words});
 }
 
@@ -69,7 +69,7 @@ QuantityId interpolate_by_weights(DerivationBuilder& b, const Problem& p, const 
   std::vector<ExprId> terms;
   for (size_t i = 0; i < 3; ++i) {
     terms.push_back(
-        e.mul({e.ref(at.weight[i]), e.ref(vertex_value(b.so_far(), what.technique, what.at_vertex, s.triangle[i]))}));
+        e.mul({e.ref(*at.weight[i]), e.ref(vertex_value(b.so_far(), what.technique, what.at_vertex, s.triangle[i]))}));
   }
   static const char* const kGreek[] = {"\\alpha", "\\beta", "\\gamma"};
   std::string sum = latex_name(s.name) + " = ";

@@ -63,7 +63,7 @@ QuantityId shade_phong(DerivationBuilder& b, const Problem& p, const Givens& g, 
   if (!g.position.empty() && by_weights) {
     // Phong evaluates the model at P itself, so it needs where P is: the same weighting of the vertices' positions.
     std::vector<ExprId> terms;
-    for (size_t i = 0; i < 3; ++i) terms.push_back(e.mul({e.ref(at_point.weight[i]), e.ref(g.position.at(T[i]))}));
+    for (size_t i = 0; i < 3; ++i) terms.push_back(e.mul({e.ref(*at_point.weight[i]), e.ref(g.position.at(T[i]))}));
     at.position =
         b.step({Technique::Phong, Kind::Pos, Place::Point, P},
                fmt::format("Where {} is: the same weighting of the positions of {}, {} and {}.", P, T[0], T[1], T[2]),
@@ -81,10 +81,10 @@ QuantityId shade_phong(DerivationBuilder& b, const Problem& p, const Givens& g, 
       return fmt::format("Where {0} is: the fraction {1} = {2}{0}/{2}{3} of the way from {2} to {3}.", edge.name, ratio,
                          edge.from, edge.to);
     };
-    const QuantityId pQ = along(Q.name, g.position.at(Q.from), g.position.at(Q.to), at_point.u, edge_words(Q, "u"));
-    const QuantityId pR = along(R.name, g.position.at(R.from), g.position.at(R.to), at_point.w, edge_words(R, "w"));
+    const QuantityId pQ = along(Q.name, g.position.at(Q.from), g.position.at(Q.to), *at_point.u, edge_words(Q, "u"));
+    const QuantityId pR = along(R.name, g.position.at(R.from), g.position.at(R.to), *at_point.w, edge_words(R, "w"));
     at.position = along(
-        P, pQ, pR, at_point.t,
+        P, pQ, pR, *at_point.t,
         fmt::format("Where {0} is: the fraction t = {1}{0}/{1}{2} of the way from {1} to {2}.", P, Q.name, R.name));
   }
   return illuminate(b, p, g, at, fmt::format("The illumination model, applied at {} itself, gives its intensity.", P));

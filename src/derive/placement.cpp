@@ -101,7 +101,7 @@ void place_by_weights(DerivationBuilder& b, const Problem& p, const SamplePoint&
     g.weight[i] =
         bind(b, p, {Technique::Given, Kind::Bary, Place::Vertex, at}, quantities::ratio_symbol(p, s, kGreek[i]),
              Value::number(s.barycentric[i]), {s.pointer + "/barycentric/" + s.triangle[i]});
-    if (centroid) b.mark_written(g.weight[i]);  // 1/3, shown rounded
+    if (centroid) b.mark_written(*g.weight[i]);  // 1/3, shown rounded
   }
 }
 

@@ -34,17 +34,14 @@ PointModel::PointModel(const Problem& p, const std::string& point, const Vec3& n
   const std::string& P = point;
   nhat_ = *d_.find(StepId{Technique::Lighting, Kind::Nhat, Place::Point, P});
   first_ = d_.index(*d_.step_of(nhat_)) + 1;
-  if (pos0) {
-    has_position_ = true;
-    position_ = *d_.find(StepId{Technique::Given, Kind::Pos, Place::Point, P});
-  }
+  if (pos0) position_ = *d_.find(StepId{Technique::Given, Kind::Pos, Place::Point, P});
   result_ = *d_.result(Technique::Lighting);
   for (const auto& q : d_.quantities()) values_.push_back(q.carried);
 }
 
 Value PointModel::at(const Vec3& nhat, const Vec3* pos) {
   values_[nhat_] = Value::vector(nhat);
-  if (has_position_) values_[position_] = Value::vector(*pos);
+  if (position_) values_[*position_] = Value::vector(*pos);
   const auto lookup = [this](QuantityId q) { return values_[q]; };
   const std::vector<Step>& steps = d_.steps();
   for (size_t i = first_; i < steps.size(); ++i) {

@@ -27,9 +27,10 @@ class PointModel {
 
  private:
   Derivation d_;
-  QuantityId nhat_ = 0, position_ = 0, result_ = 0;
-  size_t first_ = 0;  // the steps after the unit normal: those evaluated again
-  bool has_position_ = false, rounded_ = false;
+  QuantityId nhat_ = 0, result_ = 0;
+  MaybeQuantity position_;  // where the point is, when the problem needs positions
+  size_t first_ = 0;        // the steps after the unit normal: those evaluated again
+  bool rounded_ = false;
   std::vector<Value> values_;
 };
 

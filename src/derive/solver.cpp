@@ -144,19 +144,22 @@ void bind_positions(DerivationBuilder& b, const Problem& p, Givens& g) {
 }
 
 // Each light's direction (at infinity) or position, and intensity; returns the directions
-// (0 for a point light).
-std::vector<QuantityId> bind_lights(DerivationBuilder& b, const Problem& p, Givens& g) {
-  std::vector<QuantityId> L;
+// (none for a point light).
+std::vector<MaybeQuantity> bind_lights(DerivationBuilder& b, const Problem& p, Givens& g) {
+  std::vector<MaybeQuantity> L;
   for (size_t k = 0; k < p.lights.size(); ++k) {
     const Light& l = p.lights[k];
     const std::string li = q::light_index(p, k);
     const int light = light_number(p.lights.size(), k);
-    L.push_back(l.at_infinity() ? given(b, p, Kind::L, q::subscript("L", li), Value::vector(l.direction),
-                                        l.pointer + "/direction", light)
-                                : 0);
-    g.light_position.push_back(l.at_infinity() ? 0
-                                               : given(b, p, Kind::LightPos, q::light_position_symbol(p, k),
-                                                       Value::vector(*l.position), l.pointer + "/position", light));
+    if (l.at_infinity()) {
+      L.push_back(
+          given(b, p, Kind::L, q::subscript("L", li), Value::vector(l.direction), l.pointer + "/direction", light));
+      g.light_position.emplace_back();
+    } else {
+      L.emplace_back();
+      g.light_position.push_back(given(b, p, Kind::LightPos, q::light_position_symbol(p, k), Value::vector(*l.position),
+                                       l.pointer + "/position", light));
+    }
     g.Il.push_back(
         given(b, p, Kind::Il, li.empty() ? "I_l" : "I_{l," + li + "}", l.intensity, l.pointer + "/intensity", light));
   }
@@ -198,11 +201,12 @@ void bind_constants(DerivationBuilder& b, const Problem& p, Givens& g) {
 }
 
 // The unit vectors towards each light at infinity and towards the eye given by its direction.
-void unit_vectors(DerivationBuilder& b, const Problem& p, Givens& g, const std::vector<QuantityId>& L, QuantityId V) {
+void unit_vectors(DerivationBuilder& b, const Problem& p, Givens& g, const std::vector<MaybeQuantity>& L,
+                  MaybeQuantity V) {
   ExprPool& e = b.e();
   for (size_t k = 0; k < p.lights.size(); ++k) {
     if (!p.lights[k].at_infinity()) {  // its direction depends on the point: found there
-      g.Lhat.push_back(0);
+      g.Lhat.emplace_back();
       continue;
     }
     g.Lhat.push_back(
@@ -210,16 +214,16 @@ void unit_vectors(DerivationBuilder& b, const Problem& p, Givens& g, const std::
                p.lights.size() > 1
                    ? fmt::format("The unit vector towards light {}: its direction divided by its length.", k + 1)
                    : "The unit vector towards the light: its direction divided by its length.",
-               q::Lhat_symbol(p, k), e.unit(e.ref(L[k]))));
+               q::Lhat_symbol(p, k), e.unit(e.ref(*L[k]))));
   }
   if (g.specular) {
-    if (p.viewer) {
+    if (V) {  // the eye at infinity
       const bool likewise =
           std::any_of(p.lights.begin(), p.lights.end(), [](const Light& l) { return l.at_infinity(); });
       g.Vhat = b.step({Technique::Given, Kind::Vhat, Place::None, ""},
                       likewise ? "The unit vector towards the eye, likewise."
                                : "The unit vector towards the eye: its direction divided by its length.",
-                      "\\hat{V}", e.unit(e.ref(V)));
+                      "\\hat{V}", e.unit(e.ref(*V)));
     }
   } else if (p.specular != Specular::None && p.lit) {
     // Nothing is derived to be thrown away: without a specular term neither the eye nor
@@ -236,10 +240,11 @@ Givens derive_given(DerivationBuilder& b, const Problem& p) {
   Givens g;
   bind_normals(b, p, g);
   bind_positions(b, p, g);
-  const std::vector<QuantityId> L = bind_lights(b, p, g);
+  const std::vector<MaybeQuantity> L = bind_lights(b, p, g);
   g.specular = p.has_specular();
   g.blinn = p.specular == Specular::Blinn;
-  const QuantityId V = p.viewer ? given(b, p, Kind::V, "V", Value::vector(*p.viewer), "/viewer") : 0;
+  MaybeQuantity V;  // the eye's direction, when it is at infinity
+  if (p.viewer) V = given(b, p, Kind::V, "V", Value::vector(*p.viewer), "/viewer");
   if (p.eye && g.specular) g.eye = given(b, p, Kind::Eye, q::eye_position_symbol(), Value::vector(*p.eye), "/eye");
   bind_constants(b, p, g);
   bind_intensities(b, p);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -22,6 +23,9 @@ namespace shadestep {
 // QuantityId (the pool turns it into an index with index_of()).
 enum class ExprId : std::uint32_t {};
 using QuantityId = std::uint32_t;  // a quantity of a derivation
+// A quantity that may be absent (a light at infinity has no position): std::nullopt is the one
+// "none", in derive/ and check/ alike, since every QuantityId, 0 included, is a quantity.
+using MaybeQuantity = std::optional<QuantityId>;
 
 // The position of e in its pool's node list.
 constexpr std::uint32_t index_of(ExprId e) { return static_cast<std::uint32_t>(e); }
