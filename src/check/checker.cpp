@@ -33,7 +33,7 @@ std::string equals(const Derivation& d, const std::string& id, const Value& v) {
 
 // The student's answers a step of d was worked from: the bound steps (by n) its formula
 // reaches without passing through another bound step, in derivation order.
-std::vector<std::string> worked_from(const Derivation& d, const Numbers& n, QuantityId id) {
+std::vector<QuantityId> worked_from_ids(const Derivation& d, const Numbers& n, QuantityId id) {
   std::vector<QuantityId> found, todo = references(d.pool(), d.step_of(id)->formula);
   std::set<QuantityId> seen;
   while (!todo.empty()) {
@@ -48,8 +48,12 @@ std::vector<std::string> worked_from(const Derivation& d, const Numbers& n, Quan
       for (QuantityId r : references(d.pool(), s->formula)) todo.push_back(r);
   }
   std::sort(found.begin(), found.end());  // quantities are numbered in derivation order
+  return found;
+}
+
+std::vector<std::string> worked_from(const Derivation& d, const Numbers& n, QuantityId id) {
   std::vector<std::string> out;
-  for (QuantityId q : found) out.push_back(d.quantity(q).name);
+  for (QuantityId q : worked_from_ids(d, n, id)) out.push_back(d.quantity(q).name);
   return out;
 }
 
@@ -265,12 +269,13 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
 std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivation& shape,
                                              const std::vector<MaybeQuantity>* from_key,
                                              const SolveOptions& options) const {
-  std::vector<const Value*> at(shape.quantities().size(), nullptr);
-  for (const auto& [q, v] : bound) {
-    const MaybeQuantity own = from_key ? (*from_key)[q] : q;
-    if (own) at[*own] = &v;
+  std::vector<const Value*> at(shape.quantities().size(), nullptr), spread(at.size(), nullptr);
+  for (const Answer& a : bound) {
+    const MaybeQuantity own = from_key ? (*from_key)[a.q] : a.q;
+    if (own) at[*own] = &a.value, spread[*own] = &a.spread;
   }
-  auto n = rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()));
+  auto n = rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()),
+                  &spread);
   if (!n) return std::nullopt;
   Side s;
   s.d = &shape;
@@ -300,7 +305,7 @@ Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std
     }
   }
   std::map<std::string, Value> named;
-  for (const auto& [q, v] : bound) named.emplace(key_.quantity(q).name, v);
+  for (const Answer& a : bound) named.emplace(key_.quantity(a.q).name, a.value);
   SolveOptions o = options;
   o.bound = &named;
   auto solved = std::make_unique<const Derivation>(solve(problem_, o));
@@ -309,6 +314,11 @@ Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std
   Side s;
   s.d = solved.get();
   s.n = numbers_of(*solved);
+  for (const Answer& a : bound) {  // what each answer stands for, by the solved derivation's QuantityId
+    if (const auto own = solved->find(key_.quantity(a.q).name)) s.n.spread.emplace_back(*own, a.spread);
+  }
+  std::sort(s.n.spread.begin(), s.n.spread.end(),
+            [](const std::pair<QuantityId, Value>& x, const std::pair<QuantityId, Value>& y) { return x.first < y.first; });
   s.natural = own_natural.get();
   if (!bound.empty() && resolved_.size() < kResolvedKept) {  // kept for the students after
     Resolved r{options.mistake,       options.also,      options.carry,
@@ -554,6 +564,7 @@ struct Marker::Marking {
   bool words;
   Bound all;                                                          // in derivation order
   std::vector<const Value*> answer;                                   // by the key's QuantityId
+  std::vector<char> correct;  // by the key's QuantityId: an answer marked correct (they are marked in derivation order)
   std::optional<std::optional<Worked>> theirs;                        // the key's trees on all of them
   std::vector<std::optional<std::optional<Worked>>> theirs_mistaken;  // each mistake's, sized when first needed
   std::vector<char> named;                                            // by mistaken_ index, sized when first named
@@ -577,8 +588,8 @@ const Marker::Worked* Marker::with_mistake(Marking& m, size_t k) const {
 Marker::Bound Marker::before(const Bound& all, QuantityId q) const {
   Bound earlier;
   const size_t at = key_.index(*key_.step_of(q));
-  for (const auto& [other, v] : all) {
-    if (key_.index(*key_.step_of(other)) < at) earlier.emplace_back(other, v);
+  for (const Answer& a : all) {
+    if (key_.index(*key_.step_of(a.q)) < at) earlier.push_back(a);
   }
   return earlier;
 }
@@ -596,7 +607,8 @@ const Marker::Worked* Marker::name_mistake(Marking& m, QuantityId q, const std::
     const Worked* own = own_index ? with_mistake(m, *own_index) : nullptr;
     for (const Worked* w : {key_numbers ? &mk.worked : nullptr, own}) {
       const auto r = w ? range(*w, id) : std::nullopt;
-      if (!r || !within(given, *r)) continue;
+      // Never a mistake whose range holds the key's own value: it cannot be told from the key.
+      if (!r || !within(given, *r) || within(key_.quantity(q).value, *r)) continue;
       const double off = offset(given, w->value(*w->d().find(id)), *r);
       if ((named && !best_named) || (named == best_named && closer_mistake(off, best))) {
         best = off, best_named = named, best_worked = w;
@@ -702,7 +714,7 @@ std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Work
 void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
   const std::string& id = m.sub.answers[i].first;
   const Value& given = m.sub.answers[i].second;
-  const QuantityId q = m.all[i].first;
+  const QuantityId q = m.all[i].q;
   v.id = id;
   v.given = given;
   v.expected = key_.quantity(q).value;
@@ -710,6 +722,7 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
   v.required = required_[q];
   if (within(given, key_ranges_[q])) {
     v.status = Status::Correct;
+    m.correct[q] = 1;
     if (m.words) {
       v.message = !inner_wider_[q] || within(given, key_plain_ranges_[q])
                       ? "Correct."
@@ -726,19 +739,36 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
                        fallback = try_work(earlier, Mistake::None, Mistake::None, nullptr, rules_.tolerance))) {
     from_theirs = &*fallback;
   }
+  // What follows from the student's own earlier answers: follow-through when one of them was
+  // not right, and correct when all were (their rounding of right numbers, carried on). From
+  // nothing handed in, nothing follows but the key.
   const auto follows = from_theirs ? range(*from_theirs, id) : std::nullopt;
   if (follows && within(given, *follows)) {
-    v.status = Status::FollowThrough;
-    if (m.words) {
-      const QuantityId own = *from_theirs->d().find(id);
-      v.used = worked_from(from_theirs->d(), from_theirs->main.n, own);
-      std::vector<std::string> shown;
-      for (const auto& u : v.used) shown.push_back(equals(key_, u, *m.answer[*key_.find(u)]));
-      v.message = fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                              key_.display(*v.expected), and_list(shown), v.used.size() == 1 ? "gives" : "give",
-                              equals(key_, id, from_theirs->value(own)));
+    const QuantityId own = *from_theirs->d().find(id);
+    const std::vector<QuantityId> used = worked_from_ids(from_theirs->d(), from_theirs->main.n, own);
+    bool all_correct = true;
+    for (QuantityId u : used) all_correct = all_correct && m.correct[*key_.find(from_theirs->d().quantity(u).name)];
+    if (!used.empty()) {
+      v.status = all_correct ? Status::Correct : Status::FollowThrough;
+      if (all_correct) m.correct[q] = 1;
+      if (m.words) {
+        std::vector<std::string> shown;
+        for (QuantityId u : used) {
+          const std::string& name = from_theirs->d().quantity(u).name;
+          v.used.push_back(name);
+          shown.push_back(equals(key_, name, *m.answer[*key_.find(name)]));
+        }
+        v.message = all_correct ? fmt::format("Correct: it follows from your {}, {} right as you wrote {} (worked "
+                                              "unrounded, the key gives {}).",
+                                              and_list(shown), used.size() == 1 ? "which is" : "each",
+                                              used.size() == 1 ? "it" : "them", key_.display(*v.expected))
+                                : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
+                                              key_.display(*v.expected), and_list(shown),
+                                              used.size() == 1 ? "gives" : "give",
+                                              equals(key_, id, from_theirs->value(own)));
+      }
+      return;
     }
-    return;
   }
   v.status = Status::Incorrect;
   const Worked* named = name_mistake(m, q, id, given);
@@ -773,11 +803,17 @@ bool Marker::mark_table_entry(const Submission& sub, const std::pair<std::string
 }
 
 Report Marker::mark(const Submission& sub, Detail detail) const {
-  Marking m{sub, detail == Detail::Report,
-            {},  std::vector<const Value*>(key_.quantities().size(), nullptr),
-            {},  {},
-            {},  {},
-            {},  {}};
+  Marking m{sub,
+            detail == Detail::Report,
+            {},
+            std::vector<const Value*>(key_.quantities().size(), nullptr),
+            std::vector<char>(key_.quantities().size(), 0),
+            {},
+            {},
+            {},
+            {},
+            {},
+            {}};
   Report report;
   report.file = sub.file;
   report.student = sub.student;
@@ -789,10 +825,11 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
   size_t next = 0;
   for (const auto& [id, v] : sub.answers) {
     while (next < steps.size() && key_.name(steps[next]) != id) ++next;
-    m.all.emplace_back(next < steps.size() ? steps[next].quantity : *key_.find(id), v);
+    m.all.push_back({next < steps.size() ? steps[next].quantity : *key_.find(id), v, v});
+    for (int c = 0; c < v.size(); ++c) m.all.back().spread[c] = half_unit(decimals_written(format_given(v[c])));
     if (next == steps.size()) next = 0;
   }
-  for (const auto& [q, v] : m.all) m.answer[q] = &v;
+  for (const Answer& a : m.all) m.answer[a.q] = &a.value;
 
   for (size_t i = 0; i < sub.answers.size(); ++i) mark_answer(m, i, report.verdicts.emplace_back());
 

@@ -147,8 +147,13 @@ class Marker {
   std::vector<MistakenValue> mistaken_values(const std::string& id) const;
 
  private:
-  // A student's answers, by the key's QuantityId.
-  using Bound = std::vector<std::pair<QuantityId, Value>>;
+  // A student's answer, by the key's QuantityId: their number, and what it stands for (half a
+  // unit of the last place written, per component: Numbers::spread).
+  struct Answer {
+    QuantityId q;
+    Value value, spread;
+  };
+  using Bound = std::vector<Answer>;
   // One side of a worked derivation: trees and their numbers. The trees are those of a
   // shape (the key, or the key with a mistake) worked on a student's numbers, or of the
   // derivation solved again when a choice the solver makes on a value went the other way.

@@ -108,9 +108,12 @@ Ranges natural_ranges(const Derivation& d) {
       r = evaluate<Interval>(d.pool(), s->formula, lookup);
       r.kind = quantity.value.kind;
     }
-    // Unbounded parts (a division by a range holding 0) bound nothing.
+    // Unbounded parts (a division by a range holding 0) bound nothing, and nor does a single
+    // number: a step worked from exact data alone (the given intensities of a rasterized
+    // triangle) is moved by nothing but the rounding the accepted range is there to take in
+    // (the terms of 0.25 × 9.50 + 0.75 × 11.50 written rounded give 11.01, not 11).
     for (int i = 0; i < r.size(); ++i) {
-      if (!(r[i].lo <= r[i].hi)) r[i] = Interval(-INFINITY, INFINITY);
+      if (!(r[i].lo < r[i].hi) && (s || !(r[i].lo <= r[i].hi))) r[i] = Interval(-INFINITY, INFINITY);
     }
     out[q] = r;
   }
@@ -135,13 +138,17 @@ IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q
   // What the step's value can be: the key's under the fixed tolerances, and under
   // rounding:K the formula over what the student may have written for its inputs.
   IntervalValue reach = to_interval(value);
+  // A student's own answer stands for every number that rounds to it (Numbers::typed).
+  const auto typed = [&n](QuantityId r) { return n.typed(r); };
   if (t.mode == Tolerance::Mode::Rounding) {
     // Each earlier step a formula reads is taken as the student may have written it:
-    // exactly, or rounded to K places; given data and the student's own answers exactly.
+    // exactly, or rounded to K places; given data exactly, and the student's own answers as
+    // what they stand for.
     const auto as_written = [&d, &n, K](QuantityId r) {
+      if (n.bound[r]) return n.typed(r);
       const Value& carried = n.carried[r];
       IntervalValue v = to_interval(carried);
-      if (d.quantity(r).given || n.bound[r]) return v;
+      if (d.quantity(r).given) return v;
       for (int i = 0; i < v.size(); ++i) v[i] = hull(v[i], Interval(round_to(carried[i], K)));
       return v;
     };
@@ -158,9 +165,14 @@ IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q
           v[i] = hull(v[i], Interval(round_to(v[i].lo, K), round_to(v[i].hi, K)));
         }
       };
-      const auto exact = [&n](QuantityId r) { return to_interval(n.carried[r]); };
-      join(reach, evaluate<Interval>(d.pool(), s->formula, exact, term_written));
+      join(reach, evaluate<Interval>(d.pool(), s->formula, typed, term_written));
     }
+    reach.kind = value.kind;
+    for (int i = 0; i < reach.size(); ++i) reach[i] = hull(reach[i], Interval(value[i]));
+  } else if (!n.spread.empty()) {
+    // Under the fixed tolerances too, what follows from a student's numbers is what follows
+    // from everything they stand for.
+    reach = evaluate<Interval>(d.pool(), s->formula, typed);
     reach.kind = value.kind;
     for (int i = 0; i < reach.size(); ++i) reach[i] = hull(reach[i], Interval(value[i]));
   }
@@ -171,7 +183,17 @@ IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q
     const Interval v = hull(Interval(value[i]), Interval(n.carried[q][i]));  // as it is worked, and as carried on
     reach[i] = reach[i].lo <= reach[i].hi ? hull(reach[i], v) : v;
   }
-  return as_accepted(reach, value, t);
+  IntervalValue accepted = as_accepted(reach, value, t);
+  // A unit vector's components and a cosine stay within [−1, 1] whatever the tolerance
+  // (abs:0.05 does not make 1.04 a cosine), but for the key's own values (keep_values).
+  if (natural && !s->mistaken && (unit_kind(d.quantity(q).id.kind) || cosine_kind(d.quantity(q).id.kind))) {
+    for (int i = 0; i < accepted.size(); ++i) {
+      Interval& a = accepted[i];
+      a = Interval(std::max(a.lo, -1.0 - slack(1)), std::min(a.hi, 1.0 + slack(1)));
+      if (keep_values) a = hull(a, hull(Interval(value[i]), Interval(n.carried[q][i])));
+    }
+  }
+  return accepted;
 }
 
 IntervalValue as_accepted(IntervalValue reach, const Value& value, const Tolerance& t) {

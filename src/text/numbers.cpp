@@ -309,6 +309,24 @@ bool read_decimal(std::string_view text, double& value) {
   return true;
 }
 
+int decimals_written(std::string_view text) {
+  size_t e = text.find_first_of("eE");
+  const std::string_view mantissa = text.substr(0, e);
+  long exponent = 0;
+  if (e != std::string_view::npos) {
+    std::string_view x = text.substr(e + 1);
+    bool negative = false;
+    if (!x.empty() && (x[0] == '+' || x[0] == '-')) negative = x[0] == '-', x.remove_prefix(1);
+    for (char c : x) exponent = std::min(exponent * 10 + (c - '0'), 400L);
+    if (negative) exponent = -exponent;
+  }
+  const size_t point = mantissa.find('.');
+  const long after = point == std::string_view::npos ? 0 : static_cast<long>(mantissa.size() - point - 1);
+  return static_cast<int>(std::clamp(after - exponent, 0L, 400L));
+}
+
+double half_unit(int places) { return 0.5 * std::pow(10.0, -places); }
+
 std::string format_given(double x) {
   std::string out;
   append_given(out, x);

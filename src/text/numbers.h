@@ -21,6 +21,15 @@ double round_to(double x, int decimals);
 std::string format_given(double x);
 void append_given(std::string& out, double x);
 
+// The decimal places a number is written with: "2.46" 2, "86.00" 2, "86" 0, "1.5e-3" 4,
+// "12e2" 0 (a whole number). The text is a decimal number read_decimal reads.
+int decimals_written(std::string_view text);
+
+// Half a unit of the last place a number written with `places` decimals holds: 0.005 for 2.
+// What a student's written number stands for is every number within that of it, since every
+// such number rounds to it.
+double half_unit(int places);
+
 // Reads the whole of text as a decimal number ("4.25", "-1e-3"; the C locale's point whatever
 // the process's locale, as std::from_chars): false when it is not one, or is beyond the range
 // of doubles (a non-zero number that reads as 0 or infinity). Through fast_float, the same
