@@ -335,7 +335,8 @@ def check_question(binary, problem, q, workdir, category, name):
         if "mistake" in verdict:
             said[v["id"], mistake] = (comps, verdict["message"])
         if "Worked that way" in verdict.get("message", ""):
-            m = re.search(r"Worked that way, .*?= (.*?)\$; the right value is (.*?)\.$", verdict["message"])
+            # A vector's or a colour's right value is math too ("the right value is $(0.42, …)$").
+            m = re.search(r"Worked that way, .*?= (.*?)\$; the right value is \$?(.*?)\$?\.$", verdict["message"])
             if m and m.group(1) == m.group(2):
                 fail(f"{v['id']} ({mistake}): {verdict['message']!r} prints the two alike")
     messages = {}

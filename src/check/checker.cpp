@@ -438,7 +438,8 @@ std::string Marker::mistake_message(const Worked& w, const std::string& id) cons
   const std::string worked =
       fmt::format("Worked that way, {}{}; the right value is {}.",
                   math(key_.quantity(*key_.find(id)).symbol + " = " + key_.display(w.value(wrong), places)),
-                  mistake_reach(w, id, w.value(wrong)), key_.display(right, places));
+                  mistake_reach(w, id, w.value(wrong)),
+                  right.is_number() ? key_.display(right, places) : math(key_.display(right, places)));
   if (w.also == Mistake::None) return explain_mistake(w.mistake, key_, w.d(), wrong, &w.main.n.carried) + " " + worked;
   return fmt::format("You made two mistakes together: you {}, and you {}. {}", mistake_summary(w.mistake),
                      mistake_summary(w.also), worked);
@@ -736,7 +737,8 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
       std::vector<std::string> shown;
       for (const auto& u : v.used) shown.push_back(equals(key_, u, *m.answer[*key_.find(u)]));
       v.message = fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                              key_.display(*v.expected), and_list(shown), v.used.size() == 1 ? "gives" : "give",
+                              v.expected->is_number() ? key_.display(*v.expected) : math(key_.display(*v.expected)),
+                              and_list(shown), v.used.size() == 1 ? "gives" : "give",
                               equals(key_, id, from_theirs->value(own)));
     }
     return;
