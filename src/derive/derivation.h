@@ -161,6 +161,11 @@ class DerivationBuilder {
     second_rewrite_ = second;
   }
 
+  // The polygon (face name) of the point being shaded, "" for none: the solver says it before
+  // each point, for a mistake that reads it (face-normal-at-vertices).
+  void set_polygon(std::string face) { polygon_ = std::move(face); }
+  const std::string& polygon() const { return polygon_; }
+
   // The pool every formula is built in.
   ExprPool& e() { return d_.pool_; }
   const ExprPool& e() const { return d_.pool_; }
@@ -204,6 +209,7 @@ class DerivationBuilder {
   Derivation d_;
   const std::map<std::string, Value>* bound_ = nullptr;
   Rewrite rewrite_ = nullptr, second_rewrite_ = nullptr;
+  std::string polygon_;
   std::vector<std::string> early_remarks_;
 };
 

@@ -286,6 +286,7 @@ Derivation solve(const Problem& problem, const SolveOptions& options) {
   for (Technique t : p.techniques) {
     if (t == Technique::Lighting) b.result(t, shade_lighting(b, p, g));
     for (const ShadedPoint& at : g.points) {  // each point in turn; what they share is derived once
+      b.set_polygon(at.point->face);
       switch (t) {
         case Technique::Flat:
           b.result(t, shade_flat(b, p, g, at));
