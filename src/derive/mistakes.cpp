@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "text/numbers.h"
 #include "text/rich_text.h"
@@ -324,6 +325,133 @@ std::string explain_interpolated_intensity(const Made& made) {
       equals(made.wrong, g, made.carried ? (*made.carried)[g] : made.wrong.carried(g)));
 }
 
+// Blinn's N·H becomes Phong's R·V, with R = 2(N·L)N − L written down as a step of its own:
+// the halfway-vector mistake the other way round. Ĥ stays a step (the student may still
+// work it out); only the cosine the specular term raises to the power n changes.
+ExprId phong_for_blinn(DerivationBuilder& b, const StepId& id, ExprId f) {
+  ExprPool& e = b.e();
+  if (id.kind != Kind::NdotH || e.node(f).op != Op::Dot || e.node(e.arg(f, 1)).op != Op::Ref) return f;
+  const QuantityId H = e.node(e.arg(f, 1)).ref;
+  const ExprId halfway = b.formula_of(H);  // (L + V)/|L + V|
+  if (e.node(halfway).op != Op::Div || e.node(e.arg(halfway, 0)).op != Op::Add) return f;
+  const ExprId N = e.arg(f, 0), L = e.arg(e.arg(halfway, 0), 0), V = e.arg(e.arg(halfway, 0), 1);
+  const std::optional<QuantityId> NdotL = b.find({id.technique, Kind::NdotL, id.place, id.at, id.light});
+  if (!NdotL) return f;
+  const StepId R_id{id.technique, Kind::R, id.place, id.at, id.light};
+  std::optional<QuantityId> R = b.find(R_id);
+  if (!R) {
+    std::string symbol = b.so_far().quantity(H).symbol;  // \hat{H}_{A}, \hat{H}_{A,2}
+    if (const size_t at = symbol.find("\\hat{H}"); at != std::string::npos) symbol.replace(at, 7, "\\hat{R}");
+    R = b.step(R_id, "The reflected ray, as Phong's model has it: the light vector mirrored about the normal.", symbol,
+               e.sub(e.mul({e.num(2), e.ref(*NdotL), N}), L));
+  }
+  return e.dot(e.ref(*R), V);
+}
+
+std::string explain_phong_for_blinn(const Made&) {
+  return fmt::format(
+      "You used Phong's {} with {} in place of {}: this problem asks for Blinn's model, whose specular "
+      "term uses the halfway vector {}.",
+      math("\\hat{R} \\cdot \\hat{V}"), math("\\hat{R} = 2(\\hat{N} \\cdot \\hat{L})\\hat{N} - \\hat{L}"),
+      math("\\hat{N} \\cdot \\hat{H}"),
+      math("\\hat{H} = \\frac{\\hat{L} + \\hat{V}}{\\left|\\hat{L} + \\hat{V}\\right|}"));
+}
+
+// A length worked out for one vector, used again for another, as a student who writes "likewise"
+// does: V̂ = V/|L| (L the direction of the first light at infinity, worked out just before), and
+// with a point light, L̂ at each later vertex divided by the distance found at the first vertex
+// (d_A used for L_B and L_C, as if the light were as far from every vertex).
+ExprId wrong_length(DerivationBuilder& b, const StepId& id, ExprId f) {
+  ExprPool& e = b.e();
+  const Derivation& d = b.so_far();
+  if (id.kind == Kind::Vhat && unit_of(e, f)) {
+    for (const Quantity& q : d.quantities()) {  // by name: no arithmetic on a QuantityId
+      if (q.id.technique == Technique::Given && q.id.kind == Kind::L)
+        return e.div(e.arg(f, 0), e.length(e.ref(*d.find(q.name))));
+    }
+    return f;
+  }
+  const bool at_vertex = id.kind == Kind::Lhat && id.place == Place::Vertex;
+  if (!at_vertex || e.node(f).op != Op::Div || e.node(e.arg(f, 1)).op != Op::Ref) return f;
+  for (const Step& s : d.steps()) {  // the first vertex's distance to this light
+    const StepId& at = d.quantity(s).id;
+    if (at.technique == id.technique && at.kind == Kind::Dist && at.place == Place::Vertex && at.light == id.light) {
+      return at.at == id.at ? f : e.div(e.arg(f, 0), e.ref(s.quantity));
+    }
+  }
+  return f;
+}
+
+// |L| = 1.73 or d_A = 3.61: a length in a formula of d (a Length node, or the Ref of a distance step).
+std::string length_shown(const Derivation& d, ExprId len, int decimals) {
+  const ExprPool& p = d.pool();
+  const std::string value = format_fixed(value_of(d, len).num(), decimals);
+  if (p.node(len).op == Op::Ref) return math(d.quantity(p.node(len).ref).symbol + " = " + value);
+  const ExprId of = p.arg(len, 0);
+  const std::string symbol = p.node(of).op == Op::Ref ? d.quantity(p.node(of).ref).symbol : "x";
+  return math("\\left|" + symbol + "\\right| = " + value);
+}
+
+std::string explain_wrong_length(const Made& made) {
+  std::vector<std::string> said;
+  for (const Step* s : made.steps) {
+    const Step* k = made.key_step(s);
+    if (!k) continue;
+    const ExprPool &wp = made.wrong.pool(), &kp = made.key.pool();
+    if (wp.node(s->formula).op != Op::Div || kp.node(k->formula).op != Op::Div) continue;
+    const ExprId of = kp.arg(k->formula, 0);
+    const std::string symbol = kp.node(of).op == Op::Ref ? made.key.quantity(kp.node(of).ref).symbol : "x";
+    said.push_back(fmt::format("{} by {} in place of {}", math(symbol),
+                               length_shown(made.wrong, wp.arg(s->formula, 1), made.key.decimals()),
+                               length_shown(made.key, kp.arg(k->formula, 1), made.key.decimals())));
+  }
+  if (said.empty()) return std::string("You ") + made.summary + ".";
+  return fmt::format("You divided {}: a unit vector is a vector divided by its own length, never by another vector's.",
+                     and_list(said));
+}
+
+// At each vertex of the polygon being shaded, its normal in place of the sum of the normals of
+// every polygon that meets there (the unit normals under unit-sum), so that every vertex gets
+// the same unit normal, the polygon's own. A vertex whose normal is given is left as it is.
+ExprId face_normal_at_vertices(DerivationBuilder& b, const StepId& id, ExprId f) {
+  ExprPool& e = b.e();
+  const bool shaded = id.technique == Technique::Gouraud || id.technique == Technique::Phong;
+  if (!shaded || id.kind != Kind::N || id.place != Place::Vertex || b.polygon().empty()) return f;
+  if (e.node(f).op != Op::Add) return f;  // one polygon meets there: its normal is the vertex's
+  for (size_t i = 0; i < e.node(f).count; ++i) {
+    const ExprId term = e.arg(f, i);
+    if (e.node(term).op != Op::Ref) continue;
+    const StepId& of = b.so_far().quantity(e.node(term).ref).id;
+    if (of.place == Place::Face && of.at == b.polygon()) return term;
+  }
+  return f;
+}
+
+std::string explain_face_normal_at_vertices(const Made& made) {
+  std::string polygon;
+  std::vector<std::string> vertices, meet;
+  for (const Step* s : made.steps) {
+    const Step* k = made.key_step(s);
+    const ExprPool &wp = made.wrong.pool(), &kp = made.key.pool();
+    if (!k || wp.node(s->formula).op != Op::Ref || kp.node(k->formula).op != Op::Add) continue;
+    polygon = made.wrong.quantity(wp.node(s->formula).ref).id.at;
+    const std::string& vertex = made.wrong.quantity(*s).id.at;
+    vertices.push_back(vertex);
+    std::vector<std::string> faces;
+    for (size_t i = 0; i < kp.node(k->formula).count; ++i) {
+      const ExprId term = kp.arg(k->formula, i);
+      if (kp.node(term).op == Op::Ref) faces.push_back(made.key.quantity(kp.node(term).ref).id.at);
+    }
+    meet.push_back(fmt::format("at {} polygons {}", vertex, and_list(faces)));
+  }
+  if (vertices.empty()) return std::string("You ") + made.summary + ".";
+  return fmt::format(
+      "You used the normal of polygon {} itself at {} {} in place of the vertex normal{}: the normal at a vertex "
+      "adds the normals of every polygon that meets there ({}), so that the shading is smooth across the edges.",
+      polygon, vertices.size() == 1 ? "vertex" : "vertices", and_list(vertices), vertices.size() == 1 ? "" : "s",
+      and_list(meet));
+}
+
 // One entry per mistake, read by everything that names, makes or explains one.
 struct Entry {
   Mistake mistake;
@@ -362,6 +490,15 @@ const Entry kEntries[] = {
      explain_interpolated_intensity},
     {Mistake::NoRenormalize, "no-renormalize", "used the interpolated Phong normal without renormalising it",
      no_renormalize, explain_no_renormalize},
+    {Mistake::PhongForBlinn, "phong-for-blinn",
+     "used Phong's R·V with R = 2(N·L)N − L where the problem asks for Blinn's N·H", phong_for_blinn,
+     explain_phong_for_blinn},
+    {Mistake::WrongLength, "wrong-length",
+     "divided a vector by another vector's length (V by |L|, or L at a vertex by the distance from another vertex)",
+     wrong_length, explain_wrong_length},
+    {Mistake::FaceNormalAtVertices, "face-normal-at-vertices",
+     "used the polygon's own normal at every vertex in place of the vertex normals", face_normal_at_vertices,
+     explain_face_normal_at_vertices},
 };
 
 const Entry* entry(Mistake m) {

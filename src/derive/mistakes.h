@@ -26,6 +26,9 @@ enum class Mistake {
   HalfwayVector,          // Blinn's N·H, H = (L+V)/|L+V|, in place of R·V
   InterpolatedIntensity,  // Phong answered with the Gouraud value
   NoRenormalize,          // the interpolated Phong normal used without renormalising it
+  PhongForBlinn,          // Phong's R·V, R = 2(N·L)N − L, in place of Blinn's N·H
+  WrongLength,            // a vector divided by a length worked out for another vector
+  FaceNormalAtVertices,   // the polygon's own normal used at each of its vertices
 };
 
 // Every mistake but None, in the order the checker tries them (and names them on a tie).

@@ -41,6 +41,9 @@ MISTAKES = [
     "no-renormalize",          # the interpolated Phong normal not renormalised
     "specular-behind",         # a light behind the surface (N.L <= 0) still adds k_s (R.V)^n
     "unnormalized-light",      # L not divided by its length (ExtendedSolver)
+    "phong-for-blinn",         # Phong's R.V, R = 2(N.L)N - L, where Blinn's N.H is asked (ExtendedSolver)
+    "wrong-length",            # V divided by |L|; a point light's L at a later vertex by the first vertex's d
+    "face-normal-at-vertices",  # the point's own face normal taken at every vertex of Gouraud and Phong
 ]
 
 
@@ -127,6 +130,12 @@ class Solver:
         if "normal" in vert:
             return [float(x) for x in vert["normal"]], False
         unit_sum = self.spec.get("conventions", {}).get("vertex_normals", "sum") == "unit-sum"
+        # face-normal-at-vertices: the student takes the normal of P's own polygon, alone, at
+        # each vertex where several polygons meet (and that polygon is one of them).
+        own = self.spec.get("point", {}).get("face")
+        if self.mistake == "face-normal-at-vertices" and len(vert["faces"]) > 1 and own in vert["faces"]:
+            n = self.face_normal(own)
+            return (self.rnd(unit(n)) if unit_sum else n), True
         total = [0.0, 0.0, 0.0]
         for f in vert["faces"]:
             n = self.face_normal(f)
@@ -169,6 +178,17 @@ class Solver:
             total -= float(s["ambient"]) * m["ka"]
         return self.step(f"{tech}.I_{x}", total)
 
+    def unit_view(self, v):
+        """V-hat as the student works it: V/|V|, V itself (unnormalized-view), or V divided by the
+        length of the first light's direction at infinity (wrong-length: |L| reused for V)."""
+        if self.mistake == "unnormalized-view":
+            return v
+        if self.mistake == "wrong-length":
+            directions = [l["direction"] for l in self.spec.get("lights", []) if "direction" in l]
+            if directions:
+                return scale(1.0 / norm(directions[0]), v)
+        return unit(v)
+
     # --- techniques ---------------------------------------------------------
     def solve(self):
         s, pt = self.spec, self.spec["point"]
@@ -180,7 +200,7 @@ class Solver:
         viewer = [float(x) for x in s["viewer"]]
         self.Vhat = None  # with k_s = 0 nothing reads the eye, so V-hat is not derived either
         if s["material"]["ks"] != 0:
-            self.Vhat = self.step("given.Vhat", viewer if self.mistake == "unnormalized-view" else unit(viewer))
+            self.Vhat = self.step("given.Vhat", self.unit_view(viewer))
         techniques = s.get("techniques", ["flat", "gouraud", "phong"])
         names = []
         for v in (e1["from"], e1["to"], e2["from"], e2["to"]):
@@ -677,6 +697,7 @@ class ExtendedSolver(Solver):
         self.poly = "a0" in att
         self.divisor = None if self.poly else float(att.get("d", 0)) + float(att.get("K", 1))
         self.vertex = {v["name"]: v for v in spec.get("vertices", [])}
+        self.first_distance = {}  # wrong-length: per light, the distance at the first vertex lit
 
     def step(self, sid, value, computed=True, kind=None):
         if kind == "colour" and not isinstance(value, list):
@@ -690,7 +711,7 @@ class ExtendedSolver(Solver):
         if "eye" not in self.spec:
             return self.Vhat
         v = self.step(f"{tech}.V_{x}", sub(self.spec["eye"], pos))
-        return self.step(f"{tech}.Vhat_{x}", v if self.mistake == "unnormalized-view" else unit(v))
+        return self.step(f"{tech}.Vhat_{x}", self.unit_view(v))
 
     def light_vector_at(self, tech, x, k, pos):
         """L̂ at x for light k, and the distance d (None for a light at infinity)."""
@@ -701,6 +722,10 @@ class ExtendedSolver(Solver):
         d = self.step(self.lid(f"{tech}.d_{x}", k), norm(L))
         if self.mistake == "unnormalized-light":
             return self.step(self.lid(f"{tech}.Lhat_{x}", k), L), d
+        if self.mistake == "wrong-length" and tech == "gouraud":
+            # The distance worked out at the first vertex lit, used again at each later one.
+            first = self.first_distance.setdefault(k, d)
+            return self.step(self.lid(f"{tech}.Lhat_{x}", k), scale(1.0 / first, L)), d
         return self.step(self.lid(f"{tech}.Lhat_{x}", k), scale(1.0 / d, L)), d
 
     def light_scale(self, tech, x, k, d):
@@ -774,6 +799,9 @@ class ExtendedSolver(Solver):
         """R̂ and R̂·V̂ (Phong) or Ĥ and N̂·Ĥ (Blinn) as steps; returns the dot product."""
         if self.specular == "blinn":
             h = self.step(self.lid(f"{tech}.H_{x}", k), unit(add(lhat, vhat)))
+            if self.mistake == "phong-for-blinn":  # H written down, then Phong's R and R.V used instead
+                r = self.step(self.lid(f"{tech}.R_{x}", k), add(scale(2 * ndl, nhat), scale(-1, lhat)))
+                return self.step(self.lid(f"{tech}.NdotH_{x}", k), dot(r, vhat))
             return self.step(self.lid(f"{tech}.NdotH_{x}", k), dot(nhat, h))
         r = add(scale(2 * ndl, nhat), scale(-1, lhat))
         if self.mistake == "reflection-sign":     # R = L - 2(N.L)N
@@ -798,7 +826,7 @@ class ExtendedSolver(Solver):
         no_specular = all(c == 0 for c in ks) if isinstance(ks, list) else ks == 0
         if self.specular != "none" and "viewer" in s and not no_specular:  # nothing reads V-hat otherwise
             viewer = s["viewer"]
-            self.Vhat = self.step("given.Vhat", viewer if self.mistake == "unnormalized-view" else unit(viewer))
+            self.Vhat = self.step("given.Vhat", self.unit_view(viewer))
 
     def position(self, x):
         return self.vertex[x]["position"] if self.positions else None

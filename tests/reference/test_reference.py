@@ -21,7 +21,8 @@ import scanline_reference  # noqa: E402
 
 MISTAKES = ["unnormalized-normal", "unnormalized-view", "unnormalized-light", "swapped-weights",
             "missing-ambient", "reflection-sign", "missing-exponent", "unclamped-specular",
-            "halfway-vector", "interpolated-intensity", "no-renormalize"]
+            "halfway-vector", "interpolated-intensity", "no-renormalize", "phong-for-blinn", "wrong-length",
+            "face-normal-at-vertices"]
 VARIANTS = [{}, {"carry": "displayed"}, {"weights": "linear"}, {"weights": "notes", "decimals": 3}]
 
 
@@ -472,12 +473,13 @@ class MistakesTest(unittest.TestCase):
         applies = {
             "point": (point, ["unnormalized-normal", "unnormalized-view", "unnormalized-light",
                               "missing-ambient", "reflection-sign", "missing-exponent",
-                              "halfway-vector"]),
+                              "halfway-vector", "wrong-length"]),
         }
         blinn = copy.deepcopy(point)
         blinn["conventions"] = {"specular": "blinn"}
         applies["blinn point"] = (blinn, ["unnormalized-normal", "unnormalized-view",
-                                          "unnormalized-light", "missing-ambient", "missing-exponent"])
+                                          "unnormalized-light", "missing-ambient", "missing-exponent",
+                                          "phong-for-blinn", "wrong-length"])
         tri = copy.deepcopy(TRIANGLE)      # make every mistake visible on the triangle
         tri["vertices"][1]["normal"] = [1, 0, 2]
         tri["vertices"][2]["normal"] = [0, 1, 3]
@@ -485,7 +487,10 @@ class MistakesTest(unittest.TestCase):
         tri["lights"][0]["position"] = [2, 1, 3]
         tri["eye"] = [-1, 3, 5]
         tri["point"]["edges"][0]["ratio"] = 0.3
-        applies["triangle"] = (tri, MISTAKES)
+        # Its vertex normals are given, and its specular term is Phong's: no polygon's normal to
+        # take at the vertices, and no N.H to answer with R.V.
+        applies["triangle"] = (tri, [m for m in MISTAKES if m not in ("phong-for-blinn", "face-normal-at-vertices")])
+        applies["rogers"] = (load(os.path.join(ROOT, "problems", "rogers-surface.json")), ["face-normal-at-vertices"])
         for name, (spec, mistakes) in applies.items():
             right = ref.solve_problem(spec)["results"]
             for mistake in mistakes:

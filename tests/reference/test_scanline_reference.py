@@ -24,7 +24,8 @@ import scanline_reference as scan  # noqa: E402
 
 MISTAKES = ["unnormalized-normal", "unnormalized-view", "unnormalized-light", "swapped-weights",
             "missing-ambient", "reflection-sign", "missing-exponent", "unclamped-specular",
-            "halfway-vector", "interpolated-intensity", "no-renormalize"]
+            "halfway-vector", "interpolated-intensity", "no-renormalize", "phong-for-blinn", "wrong-length",
+            "face-normal-at-vertices"]
 
 
 def load(path):
