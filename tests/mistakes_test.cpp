@@ -293,6 +293,22 @@ TEST_CASE("face-normal-at-vertices: the polygon's own normal at a vertex two pol
   named(mark_answers_of(m, {{"answers", {{"gouraud.I_A", 5.1}}}}), "gouraud.I_A", o.mistake);
 }
 
+TEST_CASE("An unnormalised reflected ray in the right direction is explained as such", "[mistakes]") {
+  // L = (0, 3, 4) used as it is (|L| = 5): N̂·L = 4 and R = 2 × 4 k̂ − L = (0, −3, 4) = 5 R̂, R̂ being
+  // the key's (0, −0.6, 0.8): the right direction, five times too long.
+  const Marker m(parse(lit_point({0, 0, 1}, "phong")));
+  const Verdict v = named(mark_answers_of(m, {{"answers", {{"lighting.R_P", {0, -3, 4}}}}}), "lighting.R_P",
+                          Mistake::UnnormalizedLight);
+  const std::string message = rich_to_plain(v.message);
+  INFO(message);
+  CHECK(message.rfind("You used $L$ without dividing it by its length, $\\left|L\\right| = 5.00$. So your "
+                      "$\\hat{R}_{P}$ points the right way but is not a unit vector, $\\left|\\hat{R}_{P}\\right| = "
+                      "5.00$: the reflected ray must be worked from unit vectors. Worked that way, ",
+                      0) == 0);
+  // The right value is a vector, and so is math: no LaTeX outside the dollars.
+  CHECK(message.find("the right value is $") != std::string::npos);
+}
+
 TEST_CASE("No mistake's message has LaTeX outside math", "[mistakes]") {
   // Every step of every mistaken derivation handed in, alone, on problems with vectors: a
   // backslash outside a math span would be raw LaTeX in Markdown, PDF, Moodle and the page.

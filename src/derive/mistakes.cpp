@@ -58,6 +58,7 @@ struct Made {
   const Derivation& wrong;
   const std::vector<const Step*>& steps;
   const std::vector<Value>* carried;  // wrong's carried values worked on a student's numbers, if given
+  QuantityId asked;                   // the step asked about, in wrong
 
   // The key's own step of the same id as a made one, whose tree holds the numbers to quote.
   const Step* key_step(const Step* s) const { return key.find_step(wrong.name(*s)); }
@@ -146,13 +147,37 @@ ExprId unnormalized_normal(DerivationBuilder& b, const StepId& id, ExprId f) {
   return unit_of(b.e(), f).value_or(f);
 }
 
+// When the step asked about is a reflected ray that points the key's way but is not of unit
+// length (R = 2(N̂·L)N̂ − L with L not divided by its length is |L| R̂, as the notes' R is
+// written without being unit): the sentence that says so, after a space; else "".
+std::string reflection_not_unit(const Made& made) {
+  const Quantity& q = made.wrong.quantity(made.asked);
+  if (q.id.kind != Kind::R) return "";
+  const auto k = made.key.find(q.name);
+  if (!k) return "";
+  // On the key's numbers, as the other sentences quote them: the message depends on the mistake
+  // alone, so that a quiz's feedback for a whole range is the same (moodle_bank.cpp).
+  const Value &made_R = made.wrong.carried(made.asked), &key_R = made.key.carried(*k);
+  if (!made_R.is_vector() || !key_R.is_vector()) return "";
+  const Vec3 theirs = made_R.vec(), right = key_R.vec();
+  const double length_theirs = length(theirs), length_right = length(right);
+  const double close = 0.5 * std::pow(10.0, -made.key.decimals());
+  if (length_theirs < 1e-9 || length_right < 1e-9) return "";
+  const bool same_way = length(theirs / length_theirs - right / length_right) < close;
+  if (!same_way || std::fabs(length_theirs - length_right) < close) return "";
+  return fmt::format(
+      " So your {} points the right way but is not a unit vector, {}: the reflected ray must be worked from "
+      "unit vectors.",
+      math(q.symbol), math("\\left|" + q.symbol + "\\right| = " + format_fixed(length_theirs, made.key.decimals())));
+}
+
 // The sentence for each of the three unnormalised vectors: the normal, V and L.
 std::string explain_unnormalized(const Made& made) {
   std::vector<std::string> names, lengths;
   unit_lengths(made, 0, names, lengths);
   const bool one = names.size() == 1;
-  return fmt::format("You used {} without dividing {} by {} length{}, {}.", and_list(names), one ? "it" : "them",
-                     one ? "its" : "their", one ? "" : "s", and_list(lengths));
+  return fmt::format("You used {} without dividing {} by {} length{}, {}.{}", and_list(names), one ? "it" : "them",
+                     one ? "its" : "their", one ? "" : "s", and_list(lengths), reflection_not_unit(made));
 }
 
 ExprId unnormalized_view(DerivationBuilder& b, const StepId& id, ExprId f) {
@@ -545,7 +570,7 @@ std::string explain_mistake(Mistake m, const Derivation& key, const Derivation& 
   // Only a changed branch (say, a specular term now dropped) links id to the mistake.
   if (made.empty()) return "You " + mistake_summary(m) + ".";
   const Entry* e = entry(m);
-  return e ? e->explain({e->summary, key, wrong, made, carried}) : "";
+  return e ? e->explain({e->summary, key, wrong, made, carried, id}) : "";
 }
 
 }  // namespace shadestep
