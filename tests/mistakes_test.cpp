@@ -288,7 +288,7 @@ TEST_CASE("face-normal-at-vertices: the polygon's own normal at a vertex two pol
   const Verdict v = named(mark_answers_of(m, {{"answers", {{"gouraud", 5.1}}}}), "gouraud.I_P", o.mistake);
   CHECK(rich_to_plain(v.message) ==
         "You used the normal of polygon 1 itself at vertex A in place of the vertex normal: the normal at a vertex "
-        "adds the normals of every polygon that meets there (at A polygons 1 and 2), so that the shading is smooth "
+        "adds the normals of every polygon that meets there (at A, polygons 1 and 2), so that the shading is smooth "
         "across the edges. Worked that way, $I_{P} = 5.10$; the right value is 4.84.");
   named(mark_answers_of(m, {{"answers", {{"gouraud.I_A", 5.1}}}}), "gouraud.I_A", o.mistake);
 }

@@ -453,8 +453,8 @@ ExprId face_normal_at_vertices(DerivationBuilder& b, const StepId& id, ExprId f)
 }
 
 std::string explain_face_normal_at_vertices(const Made& made) {
-  std::string polygon;
-  std::vector<std::string> vertices, meet;
+  std::string polygon, meet;  // "at A, polygons 2 and 3; at B, …"
+  std::vector<std::string> vertices;
   for (const Step* s : made.steps) {
     const Step* k = made.key_step(s);
     const ExprPool &wp = made.wrong.pool(), &kp = made.key.pool();
@@ -467,14 +467,13 @@ std::string explain_face_normal_at_vertices(const Made& made) {
       const ExprId term = kp.arg(k->formula, i);
       if (kp.node(term).op == Op::Ref) faces.push_back(made.key.quantity(kp.node(term).ref).id.at);
     }
-    meet.push_back(fmt::format("at {} polygons {}", vertex, and_list(faces)));
+    meet += fmt::format("{}at {}, polygons {}", meet.empty() ? "" : "; ", vertex, and_list(faces));
   }
   if (vertices.empty()) return std::string("You ") + made.summary + ".";
   return fmt::format(
       "You used the normal of polygon {} itself at {} {} in place of the vertex normal{}: the normal at a vertex "
       "adds the normals of every polygon that meets there ({}), so that the shading is smooth across the edges.",
-      polygon, vertices.size() == 1 ? "vertex" : "vertices", and_list(vertices), vertices.size() == 1 ? "" : "s",
-      and_list(meet));
+      polygon, vertices.size() == 1 ? "vertex" : "vertices", and_list(vertices), vertices.size() == 1 ? "" : "s", meet);
 }
 
 // One entry per mistake, read by everything that names, makes or explains one.
