@@ -26,6 +26,9 @@ std::vector<std::string> step_ids(const Derivation& d) {
   return ids;
 }
 
+// A value in a sentence: a number as it prints, a vector or a colour as math.
+std::string as_math(const Derivation& d, const Value& v) { return v.is_number() ? d.display(v) : math(d.display(v)); }
+
 // "$I_{Q} = 4.49$": a step's symbol and a value as the derivation prints it.
 std::string equals(const Derivation& d, const std::string& id, const Value& v) {
   return math(d.quantity(*d.find(id)).symbol + " = " + d.display(v));
@@ -447,7 +450,8 @@ std::string Marker::mistake_message(const Worked& w, const std::string& id) cons
   const std::string worked =
       fmt::format("Worked that way, {}{}; the right value is {}.",
                   math(key_.quantity(*key_.find(id)).symbol + " = " + key_.display(w.value(wrong), places)),
-                  mistake_reach(w, id, w.value(wrong)), key_.display(right, places));
+                  mistake_reach(w, id, w.value(wrong)),
+                  right.is_number() ? key_.display(right, places) : math(key_.display(right, places)));
   if (w.also == Mistake::None) return explain_mistake(w.mistake, key_, w.d(), wrong, &w.main.n.carried) + " " + worked;
   return fmt::format("You made two mistakes together: you {}, and you {}. {}", mistake_summary(w.mistake),
                      mistake_summary(w.also), worked);
@@ -761,9 +765,9 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
         v.message = all_correct ? fmt::format("Correct: it follows from your {}, {} right as you wrote {} (worked "
                                               "unrounded, the key gives {}).",
                                               and_list(shown), used.size() == 1 ? "which is" : "each",
-                                              used.size() == 1 ? "it" : "them", key_.display(*v.expected))
+                                              used.size() == 1 ? "it" : "them", as_math(key_, *v.expected))
                                 : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                                              key_.display(*v.expected), and_list(shown),
+                                              as_math(key_, *v.expected), and_list(shown),
                                               used.size() == 1 ? "gives" : "give",
                                               equals(key_, id, from_theirs->value(own)));
       }
