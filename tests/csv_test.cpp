@@ -62,3 +62,19 @@ TEST_CASE("blanks at a CSV field's ends are taken away for an id", "[csv]") {
   CHECK(trim_blanks("   ").empty());
   CHECK(trim_blanks("a b") == "a b");
 }
+
+// Issue 28: a record's row is the spreadsheet's, whatever lines its cells hold: a quoted
+// line break is inside one cell of one row, and a blank line is an empty row.
+TEST_CASE("a CSV record's row counts records as a spreadsheet counts rows", "[csv]") {
+  const auto records =
+      parse_csv("student,remark\nann,\"two\nlines\"\r\nbob,\"three\r\nlines\nhere\"\n\ncarl,x\n", "a.csv");
+  REQUIRE(records.size() == 4);
+  CHECK(records[0].row == 1);
+  CHECK(records[1].row == 2);
+  CHECK(records[1].line == 2);
+  CHECK(records[2].row == 3);
+  CHECK(records[2].line == 4);
+  CHECK(records[3].fields == std::vector<std::string>{"carl", "x"});
+  CHECK(records[3].row == 5);  // the blank line is row 4
+  CHECK(records[3].line == 8);
+}

@@ -33,11 +33,11 @@ char sniff_csv_separator(std::string_view text) {
 
 std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& file, char separator) {
   std::vector<CsvRecord> records;
-  size_t i = 0, line = 1;
+  size_t i = 0, line = 1, row = 0;
   if (starts_with(text, kByteOrderMark)) i = kByteOrderMark.size();  // a spreadsheet's byte-order mark
   auto at_line_end = [&](size_t k) { return k >= text.size() || text[k] == '\n' || text.compare(k, 2, "\r\n") == 0; };
   while (i < text.size()) {
-    CsvRecord record{line, {}};
+    CsvRecord record{line, ++row, {}};
     std::string field;
     bool quoted_field = false;
     for (;;) {

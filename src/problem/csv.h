@@ -11,7 +11,10 @@
 namespace shadestep {
 
 struct CsvRecord {
-  size_t line = 0;  // the line it starts on, from 1: a spreadsheet's row, unless a cell above holds a line break
+  size_t line = 0;  // the line of the file it starts on, from 1
+  // Its row in a spreadsheet, from 1: the records before it counted, a blank line among them
+  // (a spreadsheet shows it as an empty row) and a quoted line break not (it is inside a cell).
+  size_t row = 0;
   std::vector<std::string> fields;
 };
 
@@ -20,9 +23,9 @@ struct CsvRecord {
 // comma writes it; else ",".
 char sniff_csv_separator(std::string_view text);
 
-// The records of CSV text, each with the line it starts on. A UTF-8 byte-order mark, a final
-// line break and blank lines are ignored. InputError naming file and the line for a quote
-// left open, text after a closing quote, or a quote inside an unquoted field.
+// The records of CSV text, each with the line it starts on and its row. A UTF-8 byte-order
+// mark, a final line break and blank lines are ignored (a blank line still counts as a row). InputError naming file and
+// the line for a quote left open, text after a closing quote, or a quote inside an unquoted field.
 std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& file, char separator = ',');
 
 // s as one CSV field: as it is, or in double quotes (with "" for a quote) when it holds the
