@@ -59,13 +59,17 @@ struct DuplicateKey {
 // hostile file), as it goes: with no callback per event and no set of keys per object.
 class DomBuilder {
  public:
-  explicit DomBuilder(json& root) : root_(root) {}
+  DomBuilder(json& root, JsonNumberTexts* number_texts) : root_(root), number_texts_(number_texts) {}
 
   bool null() { return put(nullptr); }
   bool boolean(bool v) { return put(v); }
   bool number_integer(json::number_integer_t v) { return put(v); }
   bool number_unsigned(json::number_unsigned_t v) { return put(v); }
-  bool number_float(json::number_float_t v, const json::string_t&) { return put(v); }
+  bool number_float(json::number_float_t v, const json::string_t& text) {
+    place(v);
+    if (number_texts_) number_texts_->emplace(pointer(), text);
+    return true;
+  }
   bool string(json::string_t& v) { return put(std::move(v)); }
   bool binary(json::binary_t& v) {  // never from JSON text
     json b(json::value_t::binary);
@@ -133,18 +137,19 @@ class DomBuilder {
   }
 
   json& root_;
+  JsonNumberTexts* number_texts_;
   std::vector<Open> open_;
 };
 
 }  // namespace
 
-json parse_json_text(const std::string& text, const std::string& file) {
+json parse_json_text(const std::string& text, const std::string& file, JsonNumberTexts* number_texts) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(file, "", "the file is empty; expected a JSON object");
   }
   try {
     json document;
-    DomBuilder builder(document);
+    DomBuilder builder(document, number_texts);
     json::sax_parse(text, &builder);
     return document;
   } catch (const DuplicateKey& d) {

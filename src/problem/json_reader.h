@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -15,9 +16,14 @@ namespace shadestep {
 
 using nlohmann::json;
 
+// The texts of a JSON document's numbers with a fraction or an exponent, as written
+// (nlohmann::json keeps their values only), by JSON pointer: "/answers/gouraud.I_A" → "4.470".
+using JsonNumberTexts = std::map<std::string, std::string>;
+
 // Parses text as JSON. Syntax errors, an empty document and nesting deeper than
-// kMaxJsonDepth become an InputError naming `file` with the line and column.
-json parse_json_text(const std::string& text, const std::string& file);
+// kMaxJsonDepth become an InputError naming `file` with the line and column. With
+// number_texts, the text of each number with a fraction or an exponent is kept there.
+json parse_json_text(const std::string& text, const std::string& file, JsonNumberTexts* number_texts = nullptr);
 
 // Reads a whole file ("-" is standard input), refusing anything over kMaxInputBytes (limits.h).
 std::string read_input_file(const std::string& path);
