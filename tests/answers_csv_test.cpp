@@ -12,6 +12,7 @@
 
 #include "check/answers.h"
 #include "test_support.h"
+#include "text/quote.h"
 
 using namespace shadestep;
 using namespace shadestep::testing;
@@ -19,28 +20,40 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The simple problem (every intensity 9.1) solved once.
-const Derivation& simple() {
-  static const Derivation d = solve(parse(simple_problem()));
-  return d;
+// The simple problem (every intensity 9.1) solved once, and its marker.
+const Marker& simple_marker() {
+  static const Marker m(parse(simple_problem()));
+  return m;
 }
+const Derivation& simple() { return simple_marker().key(); }
 
 std::vector<std::pair<std::string, Value>> answers_of(const std::string& csv, size_t row = 0) {
   TempDir dir;
   const AnswersTable table(dir.write("a.csv", csv));
-  return table.submission(row, simple(), "P").answers;
+  return table.submission(row, simple_marker()).answers;
 }
 
-// The message of the first bad cell of row `row`, the folder left out.
+// The message of a row that cannot be read, the folder left out.
 std::string cell_error(const std::string& csv, size_t row = 0) {
   TempDir dir;
   try {
     const AnswersTable table(dir.write("a.csv", csv));
-    table.submission(row, simple(), "P");
+    table.submission(row, simple_marker());
   } catch (const InputError& e) {
     return std::string(e.what()).substr(dir.path.string().size() + 1);
   }
   return "";
+}
+
+// The bad cells of row `row`: "where: why" each, the folder left out.
+std::vector<std::string> bad_cells_of(const std::string& csv, size_t row = 0) {
+  TempDir dir;
+  const AnswersTable table(dir.write("a.csv", csv));
+  std::vector<std::string> out;
+  for (const BadCell& b : table.submission(row, simple_marker()).bad) {
+    out.push_back(b.id + " " + quote(b.written) + " " + b.where.substr(dir.path.string().size() + 1) + ": " + b.why);
+  }
+  return out;
 }
 
 bool same(const std::vector<std::pair<std::string, Value>>& a, const std::vector<std::pair<std::string, Value>>& b) {
@@ -64,8 +77,8 @@ TEST_CASE("a spreadsheet row is the submission its JSON would be", "[answers-csv
                                      "bob,,8,,,,\n"));
   REQUIRE(table.rows() == 2);
   CHECK(table.student(1) == "bob");
-  CHECK(table.line(1) == 3);
-  const Submission ann = table.submission(0, simple(), "P");
+  CHECK(table.row(1) == 3);
+  const Submission ann = table.submission(0, simple_marker());
   const Submission json = parse_submission(
       nlohmann::json::parse(
           R"({"student": "ann", "answers": {"phong.I_P": 9.1, "gouraud": 9.10, "flat.N_P": [0, 0, 1], "remark": "late"}})"),
@@ -77,7 +90,7 @@ TEST_CASE("a spreadsheet row is the submission its JSON would be", "[answers-csv
   CHECK(ann.unknown[0].first == "remark");
   CHECK(ann.unknown[0].second == "late");
   // Empty cells are not handed in.
-  const Submission bob = table.submission(1, simple(), "P");
+  const Submission bob = table.submission(1, simple_marker());
   REQUIRE(bob.answers.size() == 1);
   CHECK(bob.answers[0].first == "gouraud.I_P");
   CHECK(bob.answers[0].second.num() == 8);
@@ -90,31 +103,76 @@ TEST_CASE("with semicolons between cells a decimal comma is a decimal point", "[
   CHECK(a[0].second.num() == 9.1);
   CHECK(a[1].second.num() == -2.5);
   CHECK(answers_of("student;flat.I_P\nann; 9.1 \n")[0].second.num() == 9.1);  // a point is read too, blanks go
-  CHECK(cell_error("student,flat.I_P\nann,\"9,1\"\n") ==
-        "a.csv: row 2, column B \"flat.I_P\": expected a number, got \"9,1\" (with \",\" between cells, a decimal "
-        "point is \".\")");
+  CHECK(bad_cells_of("student,flat.I_P\nann,\"9,1\"\n") ==
+        std::vector<std::string>{
+            "flat.I_P \"9,1\" a.csv: row 2, column B \"flat.I_P\": not a number: \"9,1\" (with \",\" "
+            "between cells, a decimal point is \".\")"});
 }
 
-TEST_CASE("each bad cell of a spreadsheet is one line naming its row and column", "[answers-csv]") {
-  CHECK(cell_error("student,flat.I_P\nann,9.1x\n") ==
-        "a.csv: row 2, column B \"flat.I_P\": expected a number, got \"9.1x\"");
-  CHECK(cell_error("student,flat.I_P\nann,1e999\n") ==
-        "a.csv: row 2, column B \"flat.I_P\": \"1e999\" is too large to represent");
-  CHECK(cell_error("student,flat.I_P\nann,-1e999\n") ==
-        "a.csv: row 2, column B \"flat.I_P\": \"-1e999\" is too large to represent");
-  CHECK(cell_error("student,flat.I_P\nann,inf\n") ==
-        "a.csv: row 2, column B \"flat.I_P\": expected a number, got \"inf\"");
-  CHECK(cell_error("student,flat.I_P\nann,nan\n") ==
-        "a.csv: row 2, column B \"flat.I_P\": expected a number, got \"nan\"");
+// Issue 28: a cell that holds no number is that cell's step marked incorrect; the row's
+// other cells are read as ever.
+TEST_CASE("each cell of a spreadsheet that holds no number is a bad cell naming its row and column", "[answers-csv]") {
+  CHECK(bad_cells_of("student,flat.I_P\nann,9.1x\n") ==
+        std::vector<std::string>{"flat.I_P \"9.1x\" a.csv: row 2, column B \"flat.I_P\": not a number: \"9.1x\""});
+  CHECK(bad_cells_of("student,flat.I_P\nann,1e999\n") ==
+        std::vector<std::string>{
+            "flat.I_P \"1e999\" a.csv: row 2, column B \"flat.I_P\": a number too large to represent: \"1e999\""});
+  CHECK(bad_cells_of("student,flat.I_P\nann,-1e999\n") ==
+        std::vector<std::string>{
+            "flat.I_P \"-1e999\" a.csv: row 2, column B \"flat.I_P\": a number too large to represent: \"-1e999\""});
+  CHECK(bad_cells_of("student,flat.I_P\nann,inf\n") ==
+        std::vector<std::string>{"flat.I_P \"inf\" a.csv: row 2, column B \"flat.I_P\": not a number: \"inf\""});
+  CHECK(bad_cells_of("student,flat.I_P\nann,nan\n") ==
+        std::vector<std::string>{"flat.I_P \"nan\" a.csv: row 2, column B \"flat.I_P\": not a number: \"nan\""});
+  // The rest of the row is read as ever: n/a at gouraud (an alias), 9.1 at flat, a vector
+  // with a dash in one cell is one bad cell of its step, and a blank is not handed in.
+  TempDir dir;
+  const AnswersTable table(dir.write("a.csv",
+                                     "student,flat.I_P,gouraud,phong.I_P,flat.N_P.x,flat.N_P.y,flat.N_P.z\n"
+                                     "ann,9.1,n/a,,0,-,1\n"));
+  const Submission ann = table.submission(0, simple_marker());
+  CHECK(ann.student == "ann");
+  REQUIRE(ann.answers.size() == 1);
+  CHECK(ann.answers[0].first == "flat.I_P");
+  CHECK(ann.answers[0].second.num() == 9.1);
+  REQUIRE(ann.bad.size() == 2);
+  CHECK(ann.bad[0].id == "gouraud.I_P");
+  CHECK(ann.bad[0].written == "n/a");
+  CHECK(ann.bad[0].where == table.file() + ": row 2, column C \"gouraud\"");
+  CHECK(ann.bad[0].why == "not a number: \"n/a\"");
+  CHECK(ann.bad[1].id == "flat.N_P");
+  CHECK(ann.bad[1].written == "-");
+  CHECK(ann.bad[1].where == table.file() + ": row 2, column F \"flat.N_P.y\"");
+  // Still a row's error, not a cell's: no student, a vector given in part, a cell beyond the header.
   CHECK(cell_error("flat.I_P,student\n9.1,\n") == "a.csv: row 2, column B \"student\": no student id");
   CHECK(cell_error("student,flat.N_P.x,flat.N_P.y,flat.N_P.z\nann,0,,1\n") ==
         "a.csv: row 2, column C \"flat.N_P.y\": empty, but \"flat.N_P.x\" is given: give all three or none");
   CHECK(cell_error("student,flat.I_P,\nann,9.1,3\n") == "a.csv: row 2, column C \"\": a cell under no header");
   CHECK(cell_error("student,flat.I_P\nann,9.1,3\n") ==
         "a.csv: row 2, column C \"\": a cell beyond the header's 2 columns");
-  // The second row, its line counted as a spreadsheet counts rows.
-  CHECK(cell_error("student,flat.I_P\nann,9.1\n\nbob,x\n", 1) ==
-        "a.csv: row 4, column B \"flat.I_P\": expected a number, got \"x\"");
+  // The second row, counted as a spreadsheet counts rows: the blank line is row 3.
+  CHECK(bad_cells_of("student,flat.I_P\nann,9.1\n\nbob,x\n", 1) ==
+        std::vector<std::string>{"flat.I_P \"x\" a.csv: row 4, column B \"flat.I_P\": not a number: \"x\""});
+}
+
+// Issue 28: rows are a spreadsheet's rows (RFC 4180 records), not lines of the file: a quoted
+// cell with a line break in it is one cell of one row.
+TEST_CASE("a spreadsheet's rows are its records, a cell with a line break one row", "[answers-csv]") {
+  const std::string csv =
+      "student,remark,flat.I_P\n"
+      "ann,\"late:\nsee the\r\nnote\",9.1\n"  // row 2, lines 2 to 4
+      "bob,,n/a\n"                            // row 3, line 5
+      "carl,,9.1,4\n";                        // row 4, line 6
+  TempDir dir;
+  const AnswersTable table(dir.write("a.csv", csv));
+  REQUIRE(table.rows() == 3);
+  CHECK(table.row(0) == 2);
+  CHECK(table.row(1) == 3);
+  CHECK(table.row(2) == 4);
+  CHECK(table.submission(1, simple_marker()).file == table.file() + ":3");
+  CHECK(bad_cells_of(csv, 1) ==
+        std::vector<std::string>{"flat.I_P \"n/a\" a.csv: row 3, column C \"flat.I_P\": not a number: \"n/a\""});
+  CHECK(cell_error(csv, 2) == "a.csv: row 4, column D \"\": a cell beyond the header's 3 columns");
 }
 
 // Issue 18: an answers file may hold any finite number, in a spreadsheet as in JSON. The key
@@ -154,7 +212,7 @@ TEST_CASE("a spreadsheet's header must fit the problem's steps", "[answers-csv]"
   auto header_error = [](const std::string& csv) {
     TempDir dir;
     try {
-      AnswersTable(dir.write("a.csv", csv)).check_columns(simple(), "P");
+      AnswersTable(dir.write("a.csv", csv)).check_columns(simple_marker());
     } catch (const InputError& e) {
       return std::string(e.what()).substr(dir.path.string().size() + 1);
     }
@@ -176,21 +234,26 @@ TEST_CASE("a spreadsheet's header must fit the problem's steps", "[answers-csv]"
   CHECK(header_error("").rfind("a.csv: the spreadsheet is empty", 0) == 0);
 }
 
-TEST_CASE("check marks a spreadsheet into a gradebook, a bad row named and the others marked", "[answers-csv][cli]") {
+TEST_CASE("check marks a spreadsheet into a gradebook, a cell that holds no number marked incorrect",
+          "[answers-csv][cli]") {
   TempDir dir;
-  // The notes' values for Rogers' example (answers_test.cpp): 3.86, 4.47, 4.49.
+  // The notes' values for Rogers' example (answers_test.cpp): 3.86, 4.47, 4.49. Carol's
+  // Gouraud cell is no number: that step is incorrect, her other two correct, 2 of 3. Erin's
+  // row cannot be read (no student): its error row names the file.
   const std::string sheet = dir.write("class.csv",
                                       "student,flat.I_P,gouraud.I_P,phong.I_P\n"
                                       "alice,3.86,4.47,4.49\n"
                                       "bob,3.86,4.60,\n"
                                       "carol,3.86,4.4x,4.49\n"
-                                      "dave,,,\n");
+                                      "dave,,,\n"
+                                      ",3.86,,\n");
   const std::string grades = dir.file("grades.csv");
   const CliResult r = run({"check", kRogers, sheet, "--gradebook", grades});
   CHECK(r.status == 1);
-  CHECK(r.out == "alice: 3 of 3\nbob: 1 of 3\n" + sheet +
-                     ": not marked: row 4, column C \"gouraud.I_P\": expected a number, got \"4.4x\"\n"
-                     "dave: 0 of 3\n");
+  CHECK(r.out == "alice: 3 of 3\nbob: 1 of 3\ncarol: 2 of 3 (" + sheet +
+                     ": row 4, column C \"gouraud.I_P\": not a number: \"4.4x\")\n"
+                     "dave: 0 of 3\n" +
+                     sheet + ": not marked: row 6, column A \"student\": no student id\n");
   // The rule for a repeated mistake (checking.repeated_mistake, "once" by default) is a column of its own.
   CHECK(read(grades) ==
         "student,file,score,max,repeated_mistake,flat.I_P,gouraud.I_P,phong.I_P,error\n"
@@ -198,10 +261,32 @@ TEST_CASE("check marks a spreadsheet into a gradebook, a bad row named and the o
             sheet +
             ":2,3,3,once,correct,correct,correct,\n"
             "bob," +
-            sheet + ":3,1,3,once,correct,incorrect,missing,\n" + sheet + "," + sheet + ",,,once,,,,\"" + sheet +
-            ": row 4, column C \"\"gouraud.I_P\"\": expected a number, got \"\"4.4x\"\"\"\n"
+            sheet +
+            ":3,1,3,once,correct,incorrect,missing,\n"
+            "carol," +
+            sheet + ":4,2,3,once,correct,incorrect,correct,\"" + sheet +
+            ": row 4, column C \"\"gouraud.I_P\"\": not a number: \"\"4.4x\"\"\"\n"
             "dave," +
-            sheet + ":5,0,3,once,missing,missing,missing,\n");
+            sheet + ":5,0,3,once,missing,missing,missing,\n" + sheet + "," + sheet + ",,,once,,,,\"" + sheet +
+            ": row 6, column A \"\"student\"\": no student id\"\n");
+  // Carol's report: the step she wrote n/a for is incorrect, quoting it, and loses its mark.
+  const std::string carol_csv = dir.write("carol.csv", "student,flat.I_P,gouraud.I_P,phong.I_P\ncarol,3.86,n/a,4.49\n");
+  const CliResult carol = run({"check", kRogers, carol_csv, "--format", "json"});
+  CHECK(carol.status == 1);
+  const nlohmann::json report = nlohmann::json::parse(carol.out);
+  CHECK(report["student"] == "carol");
+  CHECK(report["score"] == 2);
+  CHECK(report["max"] == 3);
+  std::map<std::string, nlohmann::json> by_id;
+  for (const auto& v : report["verdicts"]) by_id[v["id"]] = v;
+  REQUIRE(by_id.size() == 3);
+  CHECK(by_id["gouraud.I_P"]["status"] == "incorrect");
+  CHECK(by_id["gouraud.I_P"]["message"] == "Not a number: \"n/a\".");
+  CHECK(by_id["gouraud.I_P"]["given"] == "n/a");
+  CHECK(by_id["gouraud.I_P"]["credit"] == 0);
+  CHECK(by_id["gouraud.I_P"]["marks"] == 1);
+  CHECK(by_id["flat.I_P"]["status"] == "correct");
+  CHECK(by_id["phong.I_P"]["status"] == "correct");
   // The same class with ";" and decimal commas gives the same marks.
   const std::string semi = dir.write("semi.csv",
                                      "student;flat.I_P;gouraud.I_P;phong.I_P\r\n"
@@ -221,7 +306,7 @@ TEST_CASE("check marks a spreadsheet into a gradebook, a bad row named and the o
   b.erase("file");
   CHECK(a == b);
   CHECK(run({"check", kRogers, sheet}).err ==
-        "shadestep: " + sheet + " holds 4 rows of answers: give --gradebook FILE to write their marks to\n");
+        "shadestep: " + sheet + " holds 5 rows of answers: give --gradebook FILE to write their marks to\n");
   // A header that does not fit is the file's error: nothing is marked, nothing written.
   const std::string bad = dir.write("bad.csv", "student,flat.N_P\nann,1\n");
   const CliResult h = run({"check", kRogers, bad, "--gradebook", dir.file("bad-grades.csv")});
@@ -276,4 +361,100 @@ TEST_CASE("check --variants marks each row of a spreadsheet against its student'
     CHECK(g1[i].substr(0, g1[i].find(',')) == g2[i].substr(0, g2[i].find(',')));
     CHECK(after_file(g1[i]) == after_file(g2[i]));
   }
+}
+
+namespace {
+
+// Each verdict's status of a `check --format json` report, by id.
+std::map<std::string, std::string> statuses_of(const CliResult& r) {
+  INFO(r.err);
+  CHECK(r.err.empty());
+  std::map<std::string, std::string> out;
+  const nlohmann::json report = nlohmann::json::parse(r.out);
+  for (const auto& v : report["verdicts"]) out[v["id"]] = v["status"];
+  return out;
+}
+
+}  // namespace
+
+// Issue 28: every id `solve --format json` lists, the scan-line table's rows and their
+// vectors among them, is a column of a spreadsheet (as blank writes its columns:
+// answer_columns) that check reads as it reads the same answer in JSON. The key's own values,
+// handed back at full precision, are each correct; phong.N[4,7] (a pixel of the table, no step
+// of the derivation) given 0.5 off in its x is incorrect, in both.
+TEST_CASE("every id solve lists is a spreadsheet column, a scan-table vector in three", "[answers-csv][cli]") {
+  const std::string problem = source_path("problems/rogers-scanlines.json");
+  const CliResult solved = run({"solve", problem, "--format", "json"});
+  REQUIRE(solved.status == 0);
+  const nlohmann::json steps = nlohmann::json::parse(solved.out)["steps"];
+  std::string header = "student", row = "ann", wrong = "ann";
+  nlohmann::json answers = nlohmann::json::object(), wrong_answers;
+  size_t vectors_in_table = 0;
+  for (const auto& step : steps) {
+    const std::string id = step["id"];
+    const ValueKind kind = step["kind"] == "vector" ? ValueKind::Vector : ValueKind::Number;
+    if (kind == ValueKind::Vector && id.find('[') != std::string::npos) ++vectors_in_table;
+    answers[id] = step["value"];
+    const std::vector<std::string> columns = answer_columns(id, kind);
+    REQUIRE(columns.size() == (kind == ValueKind::Vector ? 3u : 1u));
+    for (size_t i = 0; i < columns.size(); ++i) {
+      header += "," + csv_field(columns[i]);
+      const double v = kind == ValueKind::Vector ? step["value"][i].get<double>() : step["value"].get<double>();
+      row += fmt::format(",{}", v);
+      wrong += fmt::format(",{}", id == "phong.N[4,7]" && i == 0 ? v + 0.5 : v);
+    }
+  }
+  CHECK(vectors_in_table > 50);  // the table's normals: phong.N_BA[7], …, phong.N[4,7], …
+  wrong_answers = answers;
+  wrong_answers["phong.N[4,7]"][0] = answers["phong.N[4,7]"][0].get<double>() + 0.5;
+  TempDir dir;
+  const std::string csv = dir.write("ann.csv", header + "\n" + row + "\n");
+  const std::string json = dir.write("ann.json", nlohmann::json{{"student", "ann"}, {"answers", answers}}.dump());
+  const auto from_csv = statuses_of(run({"check", problem, csv, "--format", "json"}));
+  const auto from_json = statuses_of(run({"check", problem, json, "--format", "json"}));
+  CHECK(from_csv.size() == steps.size());
+  CHECK(from_csv == from_json);
+  for (const auto& [id, status] : from_csv) {
+    INFO(id);
+    CHECK(status == "correct");
+  }
+  const std::string csv_wrong = dir.write("wrong.csv", header + "\n" + wrong + "\n");
+  const std::string json_wrong =
+      dir.write("wrong.json", nlohmann::json{{"student", "ann"}, {"answers", wrong_answers}}.dump());
+  const auto wrong_csv = statuses_of(run({"check", problem, csv_wrong, "--format", "json"}));
+  CHECK(wrong_csv.at("phong.N[4,7]") == "incorrect");
+  CHECK(wrong_csv == statuses_of(run({"check", problem, json_wrong, "--format", "json"})));
+  // A table's vector is a vector: in three columns, ending as a vector's do.
+  const Marker marker(load_problem(problem));
+  CHECK(marker.table_entry_kind("phong.N[4,7]") == ValueKind::Vector);
+  CHECK(marker.table_entry_kind("gouraud.I[4,7]") == ValueKind::Number);
+  CHECK_FALSE(marker.table_entry_kind("phong.N[99,7]"));
+  auto header_error = [&](const std::string& text) {
+    try {
+      AnswersTable(dir.write("h.csv", text)).check_columns(marker);
+    } catch (const InputError& e) {
+      return std::string(e.what()).substr(dir.path.string().size() + 1);
+    }
+    return std::string();
+  };
+  CHECK(header_error("student,\"phong.N[4,7]\"\n") ==
+        "h.csv: row 1, column B \"phong.N[4,7]\": \"phong.N[4,7]\" is a vector: give it in three columns, "
+        "phong.N[4,7].x, phong.N[4,7].y and phong.N[4,7].z");
+  CHECK(header_error("student,\"phong.N[4,7].x\",\"phong.N[4,7].y\"\n") ==
+        "h.csv: row 1, column B \"phong.N[4,7].x\": no column \"phong.N[4,7].z\" beside it");
+  CHECK(header_error("student,\"phong.N[4,7].r\",\"phong.N[4,7].g\",\"phong.N[4,7].b\"\n") ==
+        "h.csv: row 1, column B \"phong.N[4,7].r\": \"phong.N[4,7]\" is a vector: its columns end in .x, .y and .z");
+  CHECK(
+      header_error("student,\"gouraud.I[4,7].x\"\n") ==
+      "h.csv: row 1, column B \"gouraud.I[4,7].x\": \"gouraud.I[4,7]\" is a number: its column is \"gouraud.I[4,7]\"");
+  CHECK(header_error("student,\"phong.N[99,7].x\"\n").empty());  // no entry of the table: an unknown step
+  // A table entry's cell that holds no number costs that entry alone.
+  const std::string bad = dir.write(
+      "bad.csv",
+      fmt::format("student,\"phong.N[4,7].x\",\"phong.N[4,7].y\",\"phong.N[4,7].z\",gouraud\nann,-,0.26,0.95,{}\n",
+                  answers["gouraud.I_P"].get<double>()));
+  const auto bad_statuses = statuses_of(run({"check", problem, bad, "--format", "json"}));
+  CHECK(bad_statuses.size() == 3);  // and phong.I_P missing
+  CHECK(bad_statuses.at("phong.N[4,7]") == "incorrect");
+  CHECK(bad_statuses.at("gouraud.I_P") == "correct");
 }

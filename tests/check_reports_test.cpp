@@ -50,7 +50,7 @@ TEST_CASE("check --out-dir writes each submission's report, the same as check gi
   CHECK(read(dir.file("r/bob.md")) == run({"check", kRogers, bob}).out);
   CHECK(read(dir.file("r/c.md")) == run({"check", kRogers, nobody}).out);
   CHECK(read(dir.file("r/ann.lee_uni.example.md")) == run({"check", kRogers, ann}).out);
-  CHECK(read(dir.file("r/bob.md")).find("| Gouraud: intensity at P, $I_{P}$ | $4.6$ |") != std::string::npos);
+  CHECK(read(dir.file("r/bob.md")).find("| Gouraud: intensity at P, $I_{P}$ | $4.60$ |") != std::string::npos);
 
   // JSON reports: the score of each is the gradebook's.
   const CliResult j = run(
@@ -148,4 +148,62 @@ TEST_CASE("check --format tex and pdf write the report as LaTeX and typeset it",
   CHECK(pdf.status == 1);
   INFO(pdf.err);
   CHECK(read(dir.file("r/bob.pdf")).rfind("%PDF-", 0) == 0);
+}
+
+namespace {
+
+// The line of text that starts with `start`, or "".
+std::string line_starting(const std::string& text, const std::string& start) {
+  const size_t at = text.find("\n" + start);
+  if (at == std::string::npos) return "";
+  return text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+}
+
+}  // namespace
+
+// Issue 28: a report shows what the student typed (5.00, not 5; 3.86e0 as 3.86 × 10^0), a
+// Marks column of the credit each verdict earned out of its marks (blank for a step that is
+// not required), and the student's name where the variant records it.
+TEST_CASE("a report shows values as typed, each verdict's marks and the student's name", "[check][reports]") {
+  TempDir dir;
+  // check_test's "Weights and follow-through credit make the score": I_A = 5.00 is wrong and
+  // not required; I_Q = 4.73 and I_P = 4.63 follow from it, at half of 1 and of 3 marks.
+  nlohmann::json problem = nlohmann::json::parse(read(kRogers));
+  problem["checking"] = {
+      {"required", {"gouraud.I_Q", "gouraud"}}, {"weights", {{"gouraud", 3}}}, {"follow_through_credit", 0.5}};
+  const std::string file = dir.write("rogers.json", problem.dump());
+  const std::string sub = dir.write(
+      "s.json", R"({"student": "s1", "answers": {"gouraud.I_A": 5.00, "gouraud.I_Q": 4.73, "gouraud": 4.63e0}})");
+  const CliResult md = run({"check", file, sub});
+  CHECK(md.status == 0);
+  CHECK(md.out.find("| Step | Given | Key | Accepted | Verdict | Marks |\n|---|---|---|---|---|---|\n") !=
+        std::string::npos);
+  const std::string a = line_starting(md.out, "| Gouraud: intensity at A, $I_{A}$ | $5.00$ |");
+  CHECK(a.size() > 6);
+  CHECK(a.substr(a.size() - 5) == " |  |");  // not required: no marks
+  const std::string q = line_starting(md.out, "| Gouraud: intensity at Q, $I_{Q}$ | $4.73$ |");
+  CHECK(q.find("| follow-through | 0.5 / 1 |") != std::string::npos);
+  const std::string p = line_starting(md.out, "| Gouraud: intensity at P, $I_{P}$ | $4.63 \\times 10^{0}$ |");
+  CHECK(p.find("| follow-through | 1.5 / 3 |") != std::string::npos);
+  CHECK(md.out.find("**Score: 2 out of 4**") != std::string::npos);
+  CHECK(md.out.find("Answers of **s1** (" + sub + ")") != std::string::npos);
+  const CliResult tex = run({"check", file, sub, "--format", "tex"});
+  CHECK(tex.out.find("Step & Given & Key & Accepted & Verdict & Marks \\\\") != std::string::npos);
+  CHECK(tex.out.find("$5.00$ & ") != std::string::npos);
+  CHECK(tex.out.find("follow-through & 0.5 / 1 \\\\") != std::string::npos);
+  CHECK(tex.out.find("follow-through & 1.5 / 3 \\\\") != std::string::npos);
+
+  // The variant of a roster with names: "Ann Lee (ann)".
+  const std::string roster = dir.write("roster.csv", "First name,Surname,ID number\nAnn,Lee,ann\n");
+  REQUIRE(run({"vary", kTemplate, "--roster", roster, "--out-dir", dir.file("v")}).status == 0);
+  const std::string ann = dir.write("ann.json", submission("ann", kRight));
+  const CliResult named = run({"check", "--variants", dir.file("v"), ann});
+  CHECK(named.out.find("Answers of **Ann Lee (ann)** (" + ann + ")") != std::string::npos);
+  const CliResult named_tex = run({"check", "--variants", dir.file("v"), ann, "--format", "tex"});
+  CHECK(named_tex.out.find("Answers of \\textbf{Ann Lee (ann)}") != std::string::npos);
+  // A spreadsheet's cells as typed: 3.860, and 4,470 with ";" between cells.
+  const std::string sheet = dir.write("one.csv", "student;flat.I_P;gouraud.I_P\nbob;3,860;4.470\n");
+  const CliResult csv = run({"check", kRogers, sheet});
+  CHECK(csv.out.find("| Flat: intensity at P, $I_{P}$ | $3.860$ |") != std::string::npos);
+  CHECK(csv.out.find("| Gouraud: intensity at P, $I_{P}$ | $4.470$ |") != std::string::npos);
 }

@@ -237,28 +237,46 @@ def main():
             problems.append(f"{len(book)} gradebook rows, {proc.stdout.count(chr(10))} lines:\n{proc.stdout}")
         by_row = {}
         for line, r in enumerate(book, 2):
-            if r["file"] != (a_csv if r["error"] else f"{a_csv}:{line}"):
+            if r["file"] != (a_csv if r["score"] == "" else f"{a_csv}:{line}"):
                 problems.append(f"row {line} is marked as {r['file']}")
             by_row[list(attempts)[line - 2]] = r
         errors = {"s2006": "part 3 is blank, but another box of \"phong.Nhat_P\" is not",
-                  "s2007": 'column J "Response 1": part 6: expected a number, got "4.4x"',
                   "s9999": "no variant in " + variants + " is this attempt's: no variant's student is its ID number "
                            "\"s9999\" and Email address \"s9999@uni.example\""}
+        # A part that is no number costs its step alone (issue 28): the attempt is marked as the
+        # same answers in JSON with that part left out, but for its step, incorrect, not missing;
+        # the gradebook's error column names the part.
+        bad_parts = {"s2007": (5, "gouraud.I_P", a_csv + ': row 8, column J "Response 1": part 6: not a number: "4.4x"')}
         for sid, parts in attempts.items():
             r = by_row.get(sid, {})
             if sid in errors:
                 if errors[sid] not in r.get("error", ""):
                     problems.append(f"{sid}: the error is {r.get('error')!r}, expected {errors[sid]!r}")
                 continue
+            bad_step, bad_error = None, ""
+            if sid in bad_parts:
+                index, bad_step, bad_error = bad_parts[sid]
+                parts = list(parts)
+                parts[index] = None
             report = check_json(binary, vfile[sid], tmp, f"as-json-{sid}", sid, answers_of(parts))
             statuses = {v["id"]: v["status"] for v in report["verdicts"] if v["required"]}
+            if bad_step:
+                statuses[bad_step] = "incorrect"
             got = [r.get("score"), r.get("max")] + [r.get(s) for s in REQUIRED]
             want = [f"{report['score']:g}", f"{report['max']:g}"] + [statuses.get(s) for s in REQUIRED]
-            if got != want or r.get("student") != sid or r.get("error"):
+            if got != want or r.get("student") != sid or r.get("error") != bad_error:
                 problems.append(f"{sid}: from Moodle {got} {r.get('error')!r}, from JSON {want}")
             with open(os.path.join(tmp, "reports", f"{sid}.json"), encoding="utf-8") as fh:
                 written = json.load(fh)
-            if written["score"] != report["score"] or written["verdicts"] != report["verdicts"]:
+            written_verdicts, want_verdicts = written["verdicts"], report["verdicts"]
+            if bad_step:
+                bad = [v for v in written_verdicts if v["id"] == bad_step]
+                if [(v["status"], v["given"], v["message"], v["credit"]) for v in bad] != \
+                        [("incorrect", "4.4x", 'Not a number: "4.4x".', 0)]:
+                    problems.append(f"{sid}: its part that is no number is marked {bad}")
+                written_verdicts = [v for v in written_verdicts if v["id"] != bad_step]
+                want_verdicts = [v for v in want_verdicts if v["id"] != bad_step]
+            if written["score"] != report["score"] or written_verdicts != want_verdicts:
                 problems.append(f"{sid}: its report differs from check's on the same answers as JSON")
         # Independently of check: the key to 2 places has every mark; what each left out is missing.
         if by_row["s2001"].get("score") != by_row["s2001"].get("max") or by_row["s2002"].get("score") != "5":
@@ -283,7 +301,7 @@ def main():
         except ValueError as e:
             problems.append(f"Moodle's grade import refuses the gradebook: {e}\n{text}")
             grades = scaled = {}
-        want = {sid: float(r["score"]) for sid, r in by_row.items() if not r["error"]}
+        want = {sid: float(r["score"]) for sid, r in by_row.items() if r["score"] != ""}
         if grades != want:
             problems.append(f"Moodle imports {grades}, expected {want}")
         if {k: round(v, 2) for k, v in scaled.items()} != {k: round(v / 5 * 10, 2) for k, v in want.items()}:

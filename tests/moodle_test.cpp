@@ -11,6 +11,7 @@
 
 #include "check/answers.h"
 #include "check/moodle_bank.h"
+#include "check/moodle_responses.h"
 #include "cli/cli.h"
 #include "derive/solver.h"
 #include "render/render_moodle.h"
@@ -380,4 +381,63 @@ TEST_CASE("a scan-line problem's bank holds the table's first steps, neither its
   CHECK(xml.find("| y |") == std::string::npos);
   CHECK(xml.find("\\Delta x_{\\mathrm{BA}}") != std::string::npos);  // scan.dx_BA, a first step
   CHECK(xml.find("\\[\\[") == std::string::npos);                    // each display equation opened once
+}
+
+// Issue 28: a Responses download's rows are a spreadsheet's (the question text, with its
+// line breaks, is one cell); a part that is no number costs its step alone, the attempt's
+// other parts marked; the student's name and each number as typed are kept for the report.
+TEST_CASE("a Moodle attempt's part that is no number is marked incorrect, the rest as ever", "[moodle]") {
+  shadestep::testing::TempDir dir;
+  // The simple problem: flat, Gouraud and Phong I_P are each 9.1, three boxes.
+  const Marker marker(shadestep::testing::parse(shadestep::testing::simple_problem()));
+  const std::string question = "\"One polygon\nVariant: ann · template: simple\n\nFind I_P.\"";
+  const std::string file =
+      dir.write("responses.csv",
+                "\xEF\xBB\xBF"
+                "Last name,First name,ID number,State,Grade/10.00,Question 1,Response 1\n"
+                "Lee,Ann,s1,Finished,6.67," +
+                    question + ",part 1: 9.10; part 2: n/a; part 3: 9.1\n" + "Rao,Dev,s2,Finished,0," + question +
+                    ",\"part 1: 4,470.50; part 2: 1.5x10^-3; part 3: -\"\n");
+  const MoodleResponses responses(file);
+  REQUIRE(responses.rows() == 2);
+  CHECK(responses.row(0) == 2);  // lines 2 to 5
+  CHECK(responses.row(1) == 3);  // lines 6 to 9
+  const Submission ann = responses.submission(0, marker, "s1");
+  CHECK(ann.file == file + ":2");
+  CHECK(ann.name == "Ann Lee");
+  REQUIRE(ann.answers.size() == 2);
+  CHECK(ann.answers[0].first == "flat.I_P");
+  CHECK(ann.answers[1].first == "phong.I_P");
+  REQUIRE(ann.bad.size() == 1);
+  CHECK(ann.bad[0].id == "gouraud.I_P");
+  CHECK(ann.bad[0].written == "n/a");
+  CHECK(ann.bad[0].where == file + ": row 2, column G \"Response 1\": part 2");
+  CHECK(ann.bad[0].why == "not a number: \"n/a\"");
+  REQUIRE(ann.typed.size() == 2);
+  CHECK(ann.typed[0].second == std::vector<std::string>{"9.10"});
+  const Report r = marker.mark(ann);
+  CHECK(r.score == 2);
+  CHECK(r.max == 3);
+  CHECK(r.student_name == "Ann Lee");
+  REQUIRE(r.verdicts.size() == 3);
+  CHECK(r.verdicts[0].typed == std::vector<std::string>{"9.10"});
+  CHECK(r.verdicts[2].id == "gouraud.I_P");
+  CHECK(r.verdicts[2].status == Status::Incorrect);
+  CHECK(r.verdicts[2].message == "Not a number: \"n/a\".");
+  CHECK(r.verdicts[2].credit == 0);
+  // Moodle's thousands separator and its exponent, as typed; a dash is no number.
+  const Submission dev = responses.submission(1, marker, "s2");
+  CHECK(dev.file == file + ":3");
+  REQUIRE(dev.answers.size() == 2);
+  CHECK(dev.answers[0].second.num() == 4470.5);
+  CHECK(dev.answers[1].second.num() == Approx(1.5e-3).epsilon(1e-15));
+  REQUIRE(dev.typed.size() == 2);
+  CHECK(dev.typed[0].second == std::vector<std::string>{"4470.50"});
+  CHECK(dev.typed[1].second == std::vector<std::string>{"1.5e-3"});
+  REQUIRE(dev.bad.size() == 1);
+  CHECK(dev.bad[0].where == file + ": row 3, column G \"Response 1\": part 3");
+  CHECK(dev.bad[0].why == "not a number: \"-\"");
+  std::string why;
+  CHECK_FALSE(moodle_number("2e10", why));
+  CHECK(why == "a number out of range (at most 1e9 in size): \"2e10\"");
 }

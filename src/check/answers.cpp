@@ -42,10 +42,59 @@ Value answer_value(ValueKind kind, const nlohmann::json& value, const JsonReader
   return kind == ValueKind::Vector ? Value::vector(v) : Value::colour(v);
 }
 
+// The text of a JSON number as typed: a fraction's or exponent's from the parser's texts,
+// else (a whole number, which reads back as written) its value's.
+std::string json_number_text(const nlohmann::json& value, const JsonNumberTexts* texts, const std::string& pointer) {
+  if (value.is_number_float()) {
+    if (!texts) return "";
+    const auto it = texts->find(pointer);
+    return it != texts->end() ? typed_text(it->second) : "";
+  }
+  return value.is_number_unsigned() ? std::to_string(value.get<uint64_t>()) : std::to_string(value.get<int64_t>());
+}
+
 }  // namespace
 
+std::string typed_text(std::string_view text) {
+  if (text.size() > 32) return "";
+  std::string out;
+  size_t i = 0;
+  auto digits = [&] {
+    const size_t from = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') out += text[i++];
+    return i - from;
+  };
+  if (i < text.size() && (text[i] == '-' || text[i] == '+')) {
+    if (text[i] == '-') out += '-';
+    ++i;
+  }
+  size_t count = digits();
+  if (i < text.size() && text[i] == '.') {
+    out += text[i++];
+    count += digits();
+  }
+  if (count == 0) return "";
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    out += 'e';
+    ++i;
+    if (i < text.size() && (text[i] == '-' || text[i] == '+')) {
+      if (text[i] == '-') out += '-';
+      ++i;
+    }
+    if (digits() == 0) return "";
+  }
+  return i == text.size() ? out : "";
+}
+
+const std::vector<std::string>* typed_of(const TypedNumbers& typed, const std::string& id) {
+  for (const auto& [written, texts] : typed) {
+    if (written == id) return &texts;
+  }
+  return nullptr;
+}
+
 Submission parse_submission(const nlohmann::json& document, const std::string& file, const Derivation& d,
-                            const std::string& point_name) {
+                            const std::string& point_name, const JsonNumberTexts* texts) {
   const JsonReader root(document, file);
   root.require_object({"student", "answers"});
   Submission s;
@@ -77,6 +126,17 @@ Submission parse_submission(const nlohmann::json& document, const std::string& f
     key_of[index] = &key;
     if (value.is_null()) continue;  // left blank (shadestep blank writes null): not handed in
     known.emplace_back(index, answer_value(d.value(*step).kind, value, answers, key));
+    // As typed: each number's text, when every one was kept.
+    std::vector<std::string> typed;
+    const std::string pointer = "/answers/" + pointer_token(key);
+    if (value.is_number()) {
+      typed.push_back(json_number_text(value, texts, pointer));
+    } else {
+      for (size_t i = 0; i < value.size(); ++i)
+        typed.push_back(json_number_text(value[i], texts, pointer + "/" + std::to_string(i)));
+    }
+    if (std::none_of(typed.begin(), typed.end(), [](const std::string& t) { return t.empty(); }))
+      s.typed.emplace_back(d.name(*step), std::move(typed));
   }
   std::sort(known.begin(), known.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   s.answers.reserve(known.size());
@@ -92,7 +152,9 @@ Value parse_answer(ValueKind kind, const nlohmann::json& value, const std::strin
 
 Submission load_submission(const std::string& path, const Derivation& d, const std::string& point_name) {
   const std::string file = path == "-" ? "<stdin>" : path;
-  return parse_submission(parse_json_text(read_input_file(path), file), file, d, point_name);
+  JsonNumberTexts texts;
+  const nlohmann::json document = parse_json_text(read_input_file(path), file, &texts);
+  return parse_submission(document, file, d, point_name, &texts);
 }
 
 }  // namespace shadestep

@@ -2,15 +2,32 @@
 #pragma once
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "derive/derivation.h"
-#include "problem/limits.h"  // kMaxAnswers
+#include "problem/json_reader.h"  // JsonNumberTexts
+#include "problem/limits.h"       // kMaxAnswers
 
 namespace shadestep {
+
+// A spreadsheet's cell, or a part of a Moodle response, that holds no number a student may
+// give ("n/a", "-", "4.4x", "1e999"): its step is marked incorrect for it, and it is never a
+// value anything else is worked from.
+struct BadCell {
+  std::string id;       // the step (its canonical id) or the scan-line table's entry it is for
+  std::string written;  // the cell as written, blanks at its ends taken away
+  std::string where;    // "class.csv: row 4, column C \"gouraud.I_P\"", for the gradebook
+  std::string why;      // in lower case, what is wrong, quoting it: "not a number: \"n/a\""
+};
+
+// What a student typed for a step, one text a component ("86.00", not 86), in a plain form
+// (typed_text): by the step's canonical id, or a scan-line table's entry.
+using TypedNumbers = std::vector<std::pair<std::string, std::vector<std::string>>>;
 
 struct Submission {
   std::string file;
@@ -20,7 +37,22 @@ struct Submission {
   std::vector<std::pair<std::string, Value>> answers;
   // Ids that are no step of the derivation, as written, with what was given for them.
   std::vector<std::pair<std::string, nlohmann::json>> unknown;
+  // Cells that hold no number, in the order of the file (a spreadsheet and Moodle's responses
+  // have them; an answers file in JSON with a string for a number is refused whole).
+  std::vector<BadCell> bad;
+  // The numbers as typed, where the reader kept them (a step absent is shown by its value).
+  TypedNumbers typed;
+  // The student's name, where the file gives it (Moodle's "First name" and "Last name").
+  std::string name;
 };
+
+// A number's text as typed, in the plain form a report shows it in: an optional "-", digits
+// with an optional "." and digits, an optional "e", "-" and digits ("+" dropped, "E" made
+// "e"). Empty when text is not one, or longer than 32 characters (its value is shown then).
+std::string typed_text(std::string_view text);
+
+// The text the student typed for the numbers of id, or null when it was not kept.
+const std::vector<std::string>* typed_of(const TypedNumbers& typed, const std::string& id);
 
 // Whether v may be a student's number: any finite number, however large or small (1.1e-16
 // where the key is 0 is a student's number, not an attack on the marker). The one rule for
@@ -30,8 +62,9 @@ inline bool is_answer_number(double v) { return std::isfinite(v); }
 // Validates {"student": …, "answers": {id: number or [x, y, z]}} against the derivation:
 // each answer must have its step's shape, or be null for a step not handed in. Throws
 // InputError naming file and pointer.
+// With `texts` (parse_json_text's), each answer's text as typed is kept.
 Submission parse_submission(const nlohmann::json& document, const std::string& file, const Derivation& d,
-                            const std::string& point_name);
+                            const std::string& point_name, const JsonNumberTexts* texts = nullptr);
 
 // An answer given for the id `id` of file's answers, as a value of the kind; InputError at
 // /answers/id when it is not one.

@@ -773,6 +773,59 @@ bool Marker::mark_table_entry(const Submission& sub, const std::pair<std::string
   return true;
 }
 
+const Marker::TableEntry* Marker::table_entry(const std::string& id) const {
+  const auto row = std::lower_bound(table_.begin(), table_.end(), id,
+                                    [](const TableEntry& e, const std::string& x) { return e.id < x; });
+  return row == table_.end() || row->id != id ? nullptr : &*row;
+}
+
+std::optional<ValueKind> Marker::table_entry_kind(const std::string& id) const {
+  const TableEntry* row = table_entry(id);
+  return row ? std::optional(row->value.kind) : std::nullopt;
+}
+
+void Marker::mark_bad_cells(const Submission& sub, bool words, Report& report) const {
+  const size_t first = report.verdicts.size();
+  for (const BadCell& bad : sub.bad) {
+    // A vector's or colour's second bad cell: its step already has its verdict.
+    if (std::any_of(report.verdicts.begin() + static_cast<std::ptrdiff_t>(first), report.verdicts.end(),
+                    [&](const Verdict& v) { return v.id == bad.id; })) {
+      continue;
+    }
+    Verdict& v = report.verdicts.emplace_back();
+    v.id = bad.id;
+    v.status = Status::Incorrect;
+    v.given_raw = bad.written;
+    if (const Step* step = key_.find_step(bad.id)) {
+      const QuantityId q = step->quantity;
+      v.expected = key_.quantity(q).value;
+      v.accepted = key_ranges_[q];
+      v.required = required_[q];
+    } else if (const TableEntry* row = table_entry(bad.id)) {
+      v.expected = row->value;
+      v.accepted = row->accepted;
+    }
+    if (words) {
+      v.message = bad.why + ".";
+      if (v.message[0] >= 'a' && v.message[0] <= 'z') v.message[0] = static_cast<char>(v.message[0] - 'a' + 'A');
+    }
+  }
+  report.bad = sub.bad;
+}
+
+void Marker::add_as_typed(const Submission& sub, bool words, Report& report) const {
+  report.student_name = sub.name;
+  if (report.student_name.empty() && problem_.variant && !sub.student.empty() &&
+      problem_.variant->student == sub.student)
+    report.student_name = problem_.variant->name;
+  if (!words || sub.typed.empty()) return;
+  for (Verdict& v : report.verdicts) {
+    if (!v.given) continue;
+    const std::vector<std::string>* typed = typed_of(sub.typed, v.id);
+    if (typed && static_cast<int>(typed->size()) == v.given->size()) v.typed = *typed;
+  }
+}
+
 Report Marker::mark(const Submission& sub, Detail detail) const {
   Marking m{sub, detail == Detail::Report,
             {},  std::vector<const Value*>(key_.quantities().size(), nullptr),
@@ -801,10 +854,14 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
   for (const auto& entry : sub.unknown) {
     if (!mark_table_entry(sub, entry, m.words, report)) unknown.push_back(&entry);
   }
+  mark_bad_cells(sub, m.words, report);
 
   for (size_t r = 0; r < rules_.required.size(); ++r) {
     const QuantityId q = required_ids_[r];
-    if (m.answer[q]) continue;
+    if (m.answer[q] ||
+        std::any_of(sub.bad.begin(), sub.bad.end(), [&](const BadCell& b) { return b.id == rules_.required[r]; })) {
+      continue;  // handed in, or a cell that holds no number (incorrect, above)
+    }
     Verdict& v = report.verdicts.emplace_back();
     v.id = rules_.required[r];
     v.status = Status::Missing;
@@ -840,6 +897,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
     report.score += v.credit;
     report.max += v.marks;
   }
+  add_as_typed(sub, m.words, report);
   return report;
 }
 

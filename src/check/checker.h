@@ -68,8 +68,10 @@ class LiveTally {
 struct Verdict {
   std::string id;  // the step id (as written, for an unknown step)
   Status status = Status::Incorrect;
-  std::optional<Value> given;     // the student's number (absent when missing or unknown)
-  nlohmann::json given_raw;       // what was written, for an unknown step
+  std::optional<Value> given;  // the student's number (absent when missing or unknown)
+  // given as the student typed it, a text a component (Detail::Report; empty: not kept).
+  std::vector<std::string> typed;
+  nlohmann::json given_raw;       // what was written, for an unknown step or a cell that holds no number
   std::optional<Value> expected;  // the key's value, full precision
   std::optional<IntervalValue> accepted;
   std::optional<Mistake> mistake;         // the mistake named
@@ -84,8 +86,12 @@ struct Verdict {
 };
 
 struct Report {
-  std::string file, student;      // student: from the file, else empty
-  std::vector<Verdict> verdicts;  // the steps handed in in derivation order, then missing ones, then unknown
+  std::string file, student;  // student: from the file, else empty
+  std::string student_name;   // the submission's, else the variant's when it is this student's; else empty
+  std::vector<BadCell> bad;   // the submission's cells that hold no number, each an incorrect verdict
+  // The steps handed in in derivation order, then the scan-line table's entries, then the
+  // steps of cells that hold no number, then missing ones, then unknown.
+  std::vector<Verdict> verdicts;
   double score = 0, max = 0;
   // Every required step correct or follow-through.
   bool passed() const;
@@ -128,6 +134,9 @@ class Marker {
   const Ranges& key_ranges() const { return key_ranges_; }
   const IntervalValue& accepted(const std::string& id) const { return key_ranges_.at(*key_.find(id)); }
   const CheckingRules& rules() const { return rules_; }
+  // The kind of value of the scan-line table's entry id that is no step ("phong.N[18,3]": a
+  // vector), or nothing when the table has no such entry.
+  std::optional<ValueKind> table_entry_kind(const std::string& id) const;
   const std::vector<IllConditioned>& ill_conditioned() const { return ill_conditioned_; }
 
   Submission load(const std::string& path) const;
@@ -260,6 +269,11 @@ class Marker {
   std::string incorrect_message(const Verdict& v, QuantityId q, const Worked* named, const Worked* from_theirs) const;
   bool mark_table_entry(const Submission& sub, const std::pair<std::string, nlohmann::json>& entry, bool words,
                         Report& report) const;
+  // Each step (or table entry) a cell that holds no number was given for: incorrect, its
+  // marks lost, and no value for any other step to be worked from.
+  void mark_bad_cells(const Submission& sub, bool words, Report& report) const;
+  // The student's name, and each given value as it was typed (for a report).
+  void add_as_typed(const Submission& sub, bool words, Report& report) const;
 
   Problem problem_;
   Derivation key_;
@@ -280,6 +294,7 @@ class Marker {
     IntervalValue accepted;
   };
   std::vector<TableEntry> table_;
+  const TableEntry* table_entry(const std::string& id) const;   // null: no entry of the table
   std::vector<char> required_;                                  // by the key's QuantityId
   std::vector<QuantityId> required_ids_;                        // rules_.required's, in its order
   std::vector<Mistaken> mistaken_;                              // each mistake made on the key's own numbers

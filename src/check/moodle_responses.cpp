@@ -46,7 +46,7 @@ std::optional<std::pair<std::string, std::string>> variant_line(std::string_view
 
 }  // namespace
 
-std::optional<double> moodle_number(std::string_view text, std::string& why) {
+std::optional<double> moodle_number(std::string_view text, std::string& why, std::string* typed) {
   std::string plain;  // the number with its thousands separators dropped, as read_decimal takes it
   size_t i = 0, digits = 0;
   if (i < text.size() && (text[i] == '+' || text[i] == '-')) {
@@ -86,18 +86,19 @@ std::optional<double> moodle_number(std::string_view text, std::string& why) {
   }
   double v = 0;
   if (!ok || i != text.size()) {
-    why = "expected a number, got " + quote(text);
+    why = "not a number: " + quote(text);
     return std::nullopt;
   }
   if (!read_decimal(plain, v)) v = std::strtod(plain.c_str(), nullptr);  // beyond a double's range
   if (!std::isfinite(v) || std::fabs(v) > kMaxMagnitude) {
-    why = quote(text) + " is out of range (at most 1e9 in size)";
+    why = "a number out of range (at most 1e9 in size): " + quote(text);
     return std::nullopt;
   }
   if (v != 0 && std::fabs(v) < kMinMagnitude) {
-    why = "expected 0 or a number of magnitude ≥ 1e-9, got " + quote(text);
+    why = "a number too small (0, or at least 1e-9 in size): " + quote(text);
     return std::nullopt;
   }
+  if (typed) *typed = typed_text(plain);
   return v;
 }
 
@@ -135,7 +136,7 @@ MoodleResponses::MoodleResponses(const std::string& path)
     throw InputError(file_, "",
                      fmt::format("row {}: no \"Response 1\" column: not a Moodle quiz's Responses report "
                                  "(download it from the quiz's Results → Responses)",
-                                 records_[0].line));
+                                 records_[0].row));
   }
   std::sort(responses.begin(), responses.end());
   for (const auto& response : responses) {
@@ -148,7 +149,7 @@ MoodleResponses::MoodleResponses(const std::string& path)
     throw InputError(file_, "",
                      fmt::format("row {}: {} \"Response\" columns, and no question text to tell which is "
                                  "shadestep's: download the report with \"Question\" included",
-                                 records_[0].line, responses_.size()));
+                                 records_[0].row, responses_.size()));
   }
   for (size_t r = 1; r < records_.size(); ++r) {
     if (records_[r].fields.size() > header.size()) {
@@ -188,11 +189,14 @@ const std::pair<std::string, size_t>* MoodleResponses::grade_key() const {
   return identities_.empty() ? nullptr : &identities_[0];
 }
 
-void MoodleResponses::fail(size_t record, size_t k, const std::string& message) const {
+std::string MoodleResponses::where(size_t record, size_t k) const {
   const auto& header = records_[0].fields;
-  throw InputError(file_, "",
-                   fmt::format("row {}, column {} {}: {}", records_[record].line, column_letters(k),
-                               quote(k < header.size() ? trim_blanks(header[k]) : ""), message));
+  return fmt::format("row {}, column {} {}", records_[record].row, column_letters(k),
+                     quote(k < header.size() ? trim_blanks(header[k]) : ""));
+}
+
+void MoodleResponses::fail(size_t record, size_t k, const std::string& message) const {
+  throw InputError(file_, "", where(record, k) + ": " + message);
 }
 
 size_t MoodleResponses::response_column(size_t r) const {
@@ -212,8 +216,9 @@ Submission MoodleResponses::submission(size_t r, const Marker& marker, const std
   const std::string summary = cell(r, k);
   const Derivation& key = marker.key();
   Submission s;
-  s.file = fmt::format("{}:{}", file_, records_[record].line);
+  s.file = fmt::format("{}:{}", file_, records_[record].row);
   s.student = student;
+  s.name = name(r);
   size_t boxes = 0;
   for (const auto& id : marker.rules().required) boxes += static_cast<size_t>(marker.accepted(id).size());
   if (summary == "-" || summary.empty()) return s;  // the question was never answered: nothing handed in
@@ -245,15 +250,24 @@ Submission MoodleResponses::submission(size_t r, const Marker& marker, const std
     v.kind = key.value(*step).kind;
     const size_t first = part;
     int given = 0;
+    bool bad = false;  // a part that holds no number: the step is marked incorrect for it
+    std::vector<std::string> typed(static_cast<size_t>(v.size()));
     for (int c = 0; c < v.size(); ++c, ++part) {
       if (parts[part].empty()) continue;
       std::string why;
-      const std::optional<double> x = moodle_number(parts[part], why);
-      if (!x) fail(record, k, fmt::format("part {}: {}", part + 1, why));
+      const std::optional<double> x = moodle_number(parts[part], why, &typed[static_cast<size_t>(c)]);
+      if (!x) {
+        if (!bad) {
+          s.bad.push_back(
+              {key.name(*step), parts[part], fmt::format("{}: {}: part {}", file_, where(record, k), part + 1), why});
+        }
+        bad = true;
+        continue;
+      }
       v[c] = *x;
       ++given;
     }
-    if (given == 0) continue;
+    if (given == 0 || bad) continue;
     if (given != v.size()) {
       for (size_t p = first; p < part; ++p) {
         if (parts[p].empty()) {
@@ -264,6 +278,8 @@ Submission MoodleResponses::submission(size_t r, const Marker& marker, const std
       }
     }
     s.answers.emplace_back(key.name(*step), v);
+    if (std::none_of(typed.begin(), typed.end(), [](const std::string& t) { return t.empty(); }))
+      s.typed.emplace_back(key.name(*step), std::move(typed));
   }
   std::sort(s.answers.begin(), s.answers.end(), [&](const auto& a, const auto& b) {
     return key.index(*key.find_step(a.first)) < key.index(*key.find_step(b.first));

@@ -32,8 +32,9 @@ class MoodleResponses {
 
   const std::string& file() const { return file_; }
   size_t rows() const { return records_.size() - 1; }
-  // Row r's line in the file (the header is line 1).
-  size_t line(size_t r) const { return records_.at(r + 1).line; }
+  // Row r's row in a spreadsheet (the header is row 1), counted as a spreadsheet counts it: a
+  // question text that holds line breaks is one cell of one row.
+  size_t row(size_t r) const { return records_.at(r + 1).row; }
 
   // The identity columns present, in the order they are tried: "ID number", "Email address",
   // "Username" (Moodle's headers, compared ignoring case).
@@ -54,11 +55,14 @@ class MoodleResponses {
   // Row r's response as a submission of `student` against the marker's problem: part I of
   // the Cloze question is box I of the bank (each required step in order, a vector or colour
   // three boxes). A blank part is not handed in; a vector or colour is given whole or not at
-  // all. InputError "FILE: row N, column C "Response 1": part I: …" for one that does not
-  // parse, or a response with another number of parts.
+  // all; a part that holds no number is a bad cell (Submission::bad), marked incorrect, and
+  // the attempt's name is its "First name" and "Last name". InputError "FILE: row N, column C
+  // "Response 1": …" for a response with another number of parts, or a vector given in part.
   Submission submission(size_t r, const Marker& marker, const std::string& student) const;
 
  private:
+  // "row N, column C "Response 1"": where a record's cell is.
+  std::string where(size_t record, size_t column) const;
   [[noreturn]] void fail(size_t record, size_t column, const std::string& message) const;
   // The column of row r's response: the only "Response N", or the one whose "Question N" names a variant.
   size_t response_column(size_t r) const;
@@ -74,7 +78,9 @@ class MoodleResponses {
 
 // The numbers Moodle's numerical question reads (qtype_numerical_answer_processor, an
 // English site: "." the decimal point, "," between thousands): a sign, digits, a fraction, an
-// exponent written e-3, E-3, x10^-3, ×10^-3 or *10**-3. The reason it is none, else.
-std::optional<double> moodle_number(std::string_view text, std::string& why);
+// exponent written e-3, E-3, x10^-3, ×10^-3 or *10**-3; with typed, its text in the plain
+// form a report shows (typed_text: "4,470.50" is "4470.50", "1.5x10^-3" "1.5e-3"). The reason
+// it is none, else, in words a student reads ("not a number: "n/a"").
+std::optional<double> moodle_number(std::string_view text, std::string& why, std::string* typed = nullptr);
 
 }  // namespace shadestep

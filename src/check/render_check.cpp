@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "problem/json_reader.h"
@@ -39,17 +40,34 @@ std::string range_latex(const IntervalValue& r, int decimals) {
   return "";
 }
 
-// A student's number as they wrote it.
-std::string given_latex(const Value& v) {
+std::string typed_latex(const std::string& typed) {
+  const size_t e = typed.find('e');
+  if (e == std::string::npos) return typed;
+  return typed.substr(0, e) + " \\times 10^{" + typed.substr(e + 1) + "}";
+}
+
+// A student's number as they wrote it: as typed, when the reader kept it, else its shortest form.
+std::string given_latex(const Value& v, const std::vector<std::string>& typed) {
+  const bool as_typed = static_cast<int>(typed.size()) == v.size();
+  auto one = [&](int i) { return as_typed ? typed_latex(typed[static_cast<size_t>(i)]) : format_given(v[i]); };
   switch (v.kind) {
     case ValueKind::Number:
-      return format_given(v[0]);
+      return one(0);
     case ValueKind::Vector:
-      return vector_latex({format_given(v[0]), format_given(v[1]), format_given(v[2])}, false);
+      return vector_latex({one(0), one(1), one(2)}, false);
     case ValueKind::Colour:
-      return "(" + format_given(v[0]) + ", " + format_given(v[1]) + ", " + format_given(v[2]) + ")";
+      return "(" + one(0) + ", " + one(1) + ", " + one(2) + ")";
   }
   return "";
+}
+
+std::string student_words(const Report& report) {
+  if (report.student_name.empty() || report.student.empty()) return report.name();
+  return report.student_name + " (" + report.student + ")";
+}
+
+std::string marks_text(const Verdict& v) {
+  return v.required ? score_text(v.credit) + " / " + score_text(v.marks) : "";
 }
 
 std::string score_text(double x) { return fmt::format("{}", std::round(x * 1000) / 1000); }
@@ -92,7 +110,7 @@ std::string check_markdown(const Marker& marker, const Report& report) {
   const int base = key.decimals();
   std::string out = "# Marking: " + markdown_escape_line(key.title()) + "\n\n";
   out +=
-      "Answers of **" + markdown_escape_line(report.name()) + "**" +
+      "Answers of **" + markdown_escape_line(student_words(report)) + "**" +
       (report.student.empty() ? "" : " (" + markdown_escape_line(report.file) + ")") + ": **" +
       score_text(report.score) + " out of " + score_text(report.max) + "**. Tolerance `" +
       marker.rules().tolerance.spec() + "`: " + marker.rules().tolerance.describe() + ". " +
@@ -111,14 +129,14 @@ std::string check_markdown(const Marker& marker, const Report& report) {
   }
   // A vector or a colour takes a line of its own below the table: three of them (the
   // student's, the key's and the accepted range) side by side are wider than a page.
-  out += "| Step | Given | Key | Accepted | Verdict |\n|---|---|---|---|---|\n";
+  out += "| Step | Given | Key | Accepted | Verdict | Marks |\n|---|---|---|---|---|---|\n";
   std::string below;
   int wide = 0;
   for (const auto& v : report.verdicts) {
     std::string given = "—", expected = "—", accepted = "—";
     if (v.given)
-      given = "$" + given_latex(*v.given) + "$";
-    else if (v.status == Status::UnknownStep)
+      given = "$" + given_latex(*v.given, v.typed) + "$";
+    else if (!v.given_raw.is_null())  // an unknown step's, or a cell that holds no number
       given = markdown_escape(describe_json(v.given_raw));
     if (v.expected) expected = "$" + key.display(*v.expected) + "$";
     if (v.accepted) accepted = "$" + range_latex(*v.accepted, range_decimals(*v.accepted, base)) + "$";
@@ -132,7 +150,8 @@ std::string check_markdown(const Marker& marker, const Report& report) {
                accepted + ".\n";
       given = expected = accepted = mark;
     }
-    out += "| " + words(marker, v) + " | " + given + " | " + expected + " | " + accepted + " | " + verdict + " |\n";
+    out += "| " + words(marker, v) + " | " + given + " | " + expected + " | " + accepted + " | " + verdict + " | " +
+           marks_text(v) + " |\n";
   }
   if (!below.empty()) out += "\nVectors and colours, each numbered as in the table:\n\n" + below;
   for (const auto& v : report.verdicts) {
@@ -221,6 +240,12 @@ const Verdict* verdict_of(const Report& r, const std::string& id) {
 
 }  // namespace
 
+std::string bad_cells_text(const Report& r) {
+  std::string out;
+  for (const BadCell& b : r.bad) out += (out.empty() ? "" : "; ") + b.where + ": " + b.why;
+  return out;
+}
+
 void Gradebook::add(const Report& r, const std::string& identity) {
   if (moodle_) {
     std::string feedback = score_text(r.score) + " of " + score_text(r.max) + ".";
@@ -229,6 +254,8 @@ void Gradebook::add(const Report& r, const std::string& identity) {
       feedback += " " + id + ": " + (v ? status_name(v->status) : std::string("missing"));
       if (v && v->mistake)
         feedback += " (" + mistake_code(*v->mistake) + (v->also ? ", " + mistake_code(*v->also) : "") + ")";
+      const auto bad = std::find_if(r.bad.begin(), r.bad.end(), [&](const BadCell& b) { return b.id == id; });
+      if (bad != r.bad.end()) feedback += " (" + bad->why + ")";
       feedback += ";";
     }
     feedback.back() = '.';
@@ -246,7 +273,7 @@ void Gradebook::add(const Report& r, const std::string& identity) {
     csv_ += ',';
     if (v) csv_ += status_name(v->status);
   }
-  csv_ += ",\n";
+  csv_ += "," + csv_field(bad_cells_text(r)) + "\n";
 }
 
 void Gradebook::add_error(const std::string& file, const std::string& error) {

@@ -21,12 +21,23 @@ std::string check_latex(const Marker& marker, const Report& report);
 namespace report_parts {
 // Enough decimals to tell the ends of a range apart, at least base.
 int range_decimals(const IntervalValue& r, int base);
-// An accepted range in LaTeX math, and a student's number as they wrote it.
+// An accepted range in LaTeX math, and a student's number as they wrote it: as typed
+// (Verdict::typed: "86.00", "1.5e-3" as 1.5 \times 10^{-3}), else its shortest form.
 std::string range_latex(const IntervalValue& r, int decimals);
-std::string given_latex(const Value& v);
+std::string typed_latex(const std::string& typed);
+std::string given_latex(const Value& v, const std::vector<std::string>& typed = {});
+// Who the answers are of: "Ann Lee (ann)" when the name is known, else the student id, else the file.
+std::string student_words(const Report& report);
+// The credit a verdict earned out of its marks, "0.5 / 1"; "" for a step that is not required.
+std::string marks_text(const Verdict& v);
 // A score to 3 decimals at most ("2", "1.5").
 std::string score_text(double x);
 }  // namespace report_parts
+
+// The cells of the report's submission that hold no number, where each is and what is wrong,
+// "; " between them ("" for none): `class.csv: row 4, column C "gouraud.I_P": not a number: "n/a"`.
+// The gradebook's error column, and the line a gradebook prints for the submission.
+std::string bad_cells_text(const Report& r);
 
 // The columns of a gradebook for Moodle's grade import (Grades → Import → CSV): the header
 // of the column that identifies each student, and the quiz's grade (the responses report's
@@ -38,7 +49,8 @@ struct MoodleGrades {
 
 // A gradebook's CSV, written a row at a time as each submission is marked: student, file,
 // score, max, repeated_mistake (the rule the marks were given by: "once" or "every"), one
-// verdict column per required step of `columns`, error. A class's
+// verdict column per required step of `columns`, error (why a submission could not be read,
+// or which of its cells hold no number: bad_cells_text). A class's
 // submissions, their reports and verdicts need not outlive their marking; only the text of
 // the rows is kept. With `moodle`, the CSV Moodle's grade import takes: the identity, Score,
 // Out of, the score scaled to the quiz's grade (when known), and Feedback (each required

@@ -44,7 +44,7 @@ std::string check_latex(const Marker& marker, const Report& report) {
       "\\usepackage[margin=2cm]{geometry}\n\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{0.6em}\n\\sloppy\n\n"
       "\\begin{document}\n\n\\section*{Marking: " +
       latex_escape_text(key.title()) + "}\n\n";
-  out += "Answers of \\textbf{" + latex_escape_text(report.name()) + "}" +
+  out += "Answers of \\textbf{" + latex_escape_text(student_words(report)) + "}" +
          (report.student.empty() ? "" : " (" + latex_escape_text(report.file) + ")") + ": \\textbf{" +
          score_text(report.score) + " out of " + score_text(report.max) + "}. Tolerance \\texttt{" +
          latex_escape_text(marker.rules().tolerance.spec()) +
@@ -60,21 +60,21 @@ std::string check_latex(const Marker& marker, const Report& report) {
                          : "No number of decimal places up to 10 pins it.\n\n");
   }
   out +=
-      "\\begin{longtable}{@{}>{\\raggedright}p{3.4cm}>{\\raggedright}p{2.4cm}>{\\raggedright}p{2.4cm}"
-      ">{\\raggedright}p{4.4cm}>{\\raggedright\\arraybackslash}p{2.3cm}@{}}\n"
-      "\\hline\nStep & Given & Key & Accepted & Verdict \\\\\n\\hline\n\\endhead\n";
+      "\\begin{longtable}{@{}>{\\raggedright}p{2.9cm}>{\\raggedright}p{2.2cm}>{\\raggedright}p{2.2cm}"
+      ">{\\raggedright}p{4cm}>{\\raggedright}p{2.2cm}>{\\raggedright\\arraybackslash}p{1.4cm}@{}}\n"
+      "\\hline\nStep & Given & Key & Accepted & Verdict & Marks \\\\\n\\hline\n\\endhead\n";
   for (const auto& v : report.verdicts) {
     std::string given = "---", expected = "---", accepted = "---";
     if (v.given)
-      given = "$" + given_latex(*v.given) + "$";
-    else if (v.status == Status::UnknownStep)
+      given = "$" + given_latex(*v.given, v.typed) + "$";
+    else if (!v.given_raw.is_null())  // an unknown step's, or a cell that holds no number
       given = "\\texttt{" + latex_escape_text(describe_json(v.given_raw)) + "}";
     if (v.expected) expected = "$" + key.display(*v.expected) + "$";
     if (v.accepted) accepted = "$" + range_latex(*v.accepted, range_decimals(*v.accepted, base)) + "$";
     std::string verdict = status_name(v.status);
     if (v.mistake) verdict += " (" + mistake_code(*v.mistake) + (v.also ? ", " + mistake_code(*v.also) : "") + ")";
     out += tex_words(marker, v.id) + " & " + given + " & " + expected + " & " + accepted + " & " +
-           latex_escape_text(verdict) + " \\\\\n";
+           latex_escape_text(verdict) + " & " + latex_escape_text(marks_text(v)) + " \\\\\n";
   }
   out += "\\hline\n\\end{longtable}\n";
   for (const auto& v : report.verdicts) {

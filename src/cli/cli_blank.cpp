@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "check/answers_csv.h"
 #include "cli/choices.h"
 #include "cli/output_file.h"
 #include "derive/solver.h"
@@ -73,17 +74,11 @@ std::string json_blank(const Blank& b) {
 
 std::string csv_blank(const std::vector<Blank>& blanks) {
   std::string out = "student";
+  size_t columns = 0;
   for (const auto& s : blanks[0].steps) {
-    if (s.kind == ValueKind::Number) {
-      out += "," + csv_field(s.id);
-      continue;
-    }
-    const char* const axes = s.kind == ValueKind::Colour ? "rgb" : "xyz";
-    for (int i = 0; i < 3; ++i) out += "," + csv_field(s.id + "." + axes[i]);
+    for (const auto& column : answer_columns(s.id, s.kind)) out += "," + csv_field(column), ++columns;
   }
   out += "\n";
-  size_t columns = 0;
-  for (const auto& s : blanks[0].steps) columns += s.kind == ValueKind::Number ? 1 : 3;
   for (const auto& b : blanks) {
     if (b.steps != blanks[0].steps) {
       throw InputError(b.file, "",

@@ -169,7 +169,7 @@ std::vector<std::pair<std::string, std::string>> submission_names(const std::vec
       const AnswersTable table(file);
       for (size_t r = 0; r < table.rows(); ++r) {
         try {
-          names.emplace_back(table.student(r), fmt::format("{}:{}", table.file(), table.line(r)));
+          names.emplace_back(table.student(r), fmt::format("{}:{}", table.file(), table.row(r)));
         } catch (const InputError&) {  // no student: an error row, with no report
         }
       }
@@ -198,7 +198,9 @@ void gradebook_row(Gradebook& book, const std::string& file, const std::function
   }
   const Report& report = marked->report;
   all_passed = all_passed && report.passed();
-  out << fmt::format("{}: {} of {}\n", escape_controls(report.name()), report.score, report.max);
+  const std::string bad = bad_cells_text(report);
+  out << fmt::format("{}: {} of {}{}\n", escape_controls(report.name()), report.score, report.max,
+                     bad.empty() ? "" : " (" + escape_controls(bad) + ")");
   book.add(report, marked->identity);
   if (reports.on()) reports.write(*marked->marker, report);  // a report that cannot be written ends the run
 }
@@ -275,13 +277,12 @@ int run_gradebook(const CheckArgs& a, const Marker& marker, std::ostream& out) {
   for (const auto& file : files) {
     if (is_answers_csv(file)) {  // a row each; a row with a bad cell says so, and the others are marked
       const AnswersTable table(file);
-      table.check_columns(marker.key(), marker.problem().point.name);
+      table.check_columns(marker);
       for (size_t r = 0; r < table.rows(); ++r) {
         gradebook_row(
             book, table.file(),
             [&] {
-              return Marked{marker.mark(table.submission(r, marker.key(), marker.problem().point.name), detail),
-                            &marker, ""};
+              return Marked{marker.mark(table.submission(r, marker), detail), &marker, ""};
             },
             reports, out, all_passed);
       }
@@ -344,7 +345,7 @@ int run_check(CheckArgs a, std::ostream& out) {
       throw UsageError(fmt::format("{} holds {} rows of answers: give --gradebook FILE to write their marks to",
                                    table.file(), table.rows()));
     }
-    return table.submission(0, marker.key(), marker.problem().point.name);
+    return table.submission(0, marker);
   }());
   write_report(a, marker, report, {a.problem, file}, out);
   return report.passed() ? kExitOk : kExitWrongAnswers;

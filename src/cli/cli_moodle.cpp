@@ -29,18 +29,18 @@ class Attempts {
   // the first of its identity columns that a variant's student is; without, its identity.
   // InputError "FILE: row N: …" for an attempt that no variant is for.
   std::string student(size_t r, const VariantMarkers* variants) const {
-    const size_t line = responses_.line(r);
+    const size_t row = responses_.row(r);
     if (!variants) {
       for (const auto& [header, k] : responses_.identities()) {
         if (std::string v = responses_.cell(r, k); !v.empty()) return v;
       }
       const std::string name = responses_.name(r);
-      return name.empty() ? fmt::format("row {}", line) : name;
+      return name.empty() ? fmt::format("row {}", row) : name;
     }
     if (const auto named = responses_.named_variant(r)) {
       if (!variants->file_of(named->first)) {
         throw InputError(responses_.file(), "",
-                         fmt::format("row {}: the question names the variant of {}, which is not in {}", line,
+                         fmt::format("row {}: the question names the variant of {}, which is not in {}", row,
                                      quote(named->first), a_.variants));
       }
       return named->first;
@@ -53,7 +53,7 @@ class Attempts {
       tried.push_back(header + " " + quote(v));
     }
     throw InputError(responses_.file(), "",
-                     fmt::format("row {}: no variant in {} is this attempt's: {}", line, a_.variants,
+                     fmt::format("row {}: no variant in {} is this attempt's: {}", row, a_.variants,
                                  tried.empty() ? std::string("it has no ID number, email address or username, and its "
                                                              "question text names no variant")
                                                : "no variant's student is its " + and_list(tried)));
@@ -68,8 +68,8 @@ class Attempts {
     if (!named->second.empty() && named->second != stem) {
       throw InputError(
           responses_.file(), "",
-          fmt::format("row {}: the question names template {}, but the variant of {} in {} is of {}",
-                      responses_.line(r), quote(named->second), quote(named->first), a_.variants, quote(stem)));
+          fmt::format("row {}: the question names template {}, but the variant of {} in {} is of {}", responses_.row(r),
+                      quote(named->second), quote(named->first), a_.variants, quote(stem)));
     }
   }
 
@@ -108,7 +108,7 @@ int run_check_moodle(const CheckArgs& a, std::ostream& out) {
   }
   const Attempts attempts(a, responses);
   const VariantMarkers* v = variants ? &*variants : nullptr;
-  auto where = [&](size_t r) { return fmt::format("{}:{}", responses.file(), responses.line(r)); };
+  auto where = [&](size_t r) { return fmt::format("{}:{}", responses.file(), responses.row(r)); };
   std::vector<std::pair<std::string, std::string>> names;
   for (size_t r = 0; !a.out_dir.empty() && r < responses.rows(); ++r) {
     try {
@@ -128,7 +128,7 @@ int run_check_moodle(const CheckArgs& a, std::ostream& out) {
         [&] {
           const std::string student = attempts.student(r, v);
           const Marker& marker = variants ? variants->marker_of(student, responses.file(), "",
-                                                                fmt::format("row {}: ", responses.line(r)), &columns)
+                                                                fmt::format("row {}: ", responses.row(r)), &columns)
                                           : *plain;
           attempts.check_template(r, marker);
           return Marked{marker.mark(responses.submission(r, marker, student), detail), &marker,

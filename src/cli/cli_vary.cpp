@@ -145,8 +145,8 @@ Marked mark_json(VariantMarkers& variants, const std::string& file, Detail detai
 Marked mark_row(VariantMarkers& variants, const AnswersTable& table, size_t r, Detail detail,
                 const std::vector<std::string>* columns) {
   const std::string student = table.student(r);
-  const Marker& marker = variants.marker_of(student, table.file(), "", fmt::format("row {}: ", table.line(r)), columns);
-  return {marker.mark(table.submission(r, marker.key(), marker.problem().point.name), detail), &marker, ""};
+  const Marker& marker = variants.marker_of(student, table.file(), "", fmt::format("row {}: ", table.row(r)), columns);
+  return {marker.mark(table.submission(r, marker), detail), &marker, ""};
 }
 
 // `check --variants DIR SUB -o REPORT`: one submission marked against its variant, and its report.
@@ -198,7 +198,7 @@ int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submi
     if (is_answers_csv(file)) {  // a row each, marked against the variant of its student
       const AnswersTable table(file);
       const Marker& first = variants.marker(variants.by_student().begin()->second);
-      table.check_columns(first.key(), first.problem().point.name);
+      table.check_columns(first);
       for (size_t r = 0; r < table.rows(); ++r) {
         gradebook_row(
             book, table.file(), [&] { return mark_row(variants, table, r, detail, &columns); }, reports, out,
