@@ -232,3 +232,35 @@ TEST_CASE("A formula after a leading tab or carriage return in a student's name 
   CHECK(run_check({kRogers, cr, "--gradebook", csv}).status == 1);
   CHECK(read(csv).find("\n\"'\r@SUM(A1)\"," + cr + ",0,3,") != std::string::npos);
 }
+
+// Issue 28: a report shows a student's value as typed. typed_text keeps a number's text in
+// one plain form (the sign, digits, point and exponent as written, "+" dropped, "E" made
+// "e"), and an answers file in JSON keeps each answer's text through parse_json_text.
+TEST_CASE("a number's text as typed is kept, in one plain form", "[answers]") {
+  CHECK(typed_text("86.00") == "86.00");
+  CHECK(typed_text("-4.470") == "-4.470");
+  CHECK(typed_text("+1.50E+03") == "1.50e03");  // the exponent's digits as typed
+  CHECK(typed_text("1e-3") == "1e-3");
+  CHECK(typed_text(".5") == ".5");
+  CHECK(typed_text("4,47").empty());
+  CHECK(typed_text("n/a").empty());
+  CHECK(typed_text("1e").empty());
+  CHECK(typed_text(std::string(33, '1')).empty());  // too long to show: the value is shown
+  const Derivation key = solve(load("rogers-surface.json"));
+  JsonNumberTexts texts;
+  const nlohmann::json document = parse_json_text(
+      R"({"answers": {"gouraud.I_A": 4.250, "flat": 4, "phong.Nhat_P": [-0.140, 0.24E0, 1e-0]}})", "a.json", &texts);
+  CHECK(texts.at("/answers/gouraud.I_A") == "4.250");
+  const Submission s = parse_submission(document, "a.json", key, "P", &texts);
+  const auto* i_a = typed_of(s.typed, "gouraud.I_A");
+  REQUIRE(i_a);
+  CHECK(*i_a == std::vector<std::string>{"4.250"});
+  const auto* flat = typed_of(s.typed, "flat.I_P");  // a whole number reads back as written
+  REQUIRE(flat);
+  CHECK(*flat == std::vector<std::string>{"4"});
+  const auto* n = typed_of(s.typed, "phong.Nhat_P");
+  REQUIRE(n);
+  CHECK(*n == std::vector<std::string>{"-0.140", "0.24e0", "1e-0"});
+  // Without the texts, a fraction's is not kept: the report shows its value.
+  CHECK_FALSE(typed_of(parse_submission(document, "a.json", key, "P").typed, "gouraud.I_A"));
+}
