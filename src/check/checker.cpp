@@ -79,6 +79,14 @@ double offset(const Value& v, const Value& centre, const IntervalValue& r) {
   return worst;
 }
 
+// Whether a mistake leaves a value as it is (here it is no mistake at all): to rounding noise.
+bool same_value(const Value& a, const Value& b) {
+  for (int i = 0; i < a.size(); ++i) {
+    if (std::fabs(a[i] - b[i]) > 1e-9 * std::max(1.0, std::fabs(b[i]))) return false;
+  }
+  return true;
+}
+
 // Whether a range is too wide to pin a value: more than a tenth of its size.
 bool too_wide(const IntervalValue& r, const Value& key) {
   double size = 0;
@@ -267,6 +275,75 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
       ill_conditioned_.push_back(ill);
     }
   }
+  // A required step where a mistake cannot be told from the right answer, and at how many
+  // places it could be: worked at finer roundings only for the steps that need it.
+  const Worked* key_worked = nullptr;
+  std::optional<Worked> own_key;
+  for (const QuantityId q : required_ids_) {
+    Indistinct in{key_.quantity(q).name, {}, std::nullopt};
+    for (const Mistaken& mk : mistaken_) {
+      if (!mk.affected[q]) continue;
+      if (!key_worked)
+        own_key = try_work({}, Mistake::None, Mistake::None, nullptr, rules_.tolerance), key_worked = &*own_key;
+      if (!same_value(mk.worked.value(*mk.from_key[q]), key_.quantity(q).value) &&
+          !tells_apart(*key_worked, mk.worked, q)) {
+        in.mistakes.push_back(mk.mistake);
+      }
+    }
+    if (in.mistakes.empty()) continue;
+    const bool places =
+        rules_.tolerance.mode == Tolerance::Mode::Rounding || rules_.tolerance.mode == Tolerance::Mode::Decimals;
+    for (int k = rules_.tolerance.digits + 1; places && k <= 10 && !in.decimals; ++k) {
+      Tolerance finer = rules_.tolerance;
+      finer.digits = k;
+      const auto key_at = try_work({}, Mistake::None, Mistake::None, nullptr, finer);
+      bool all = key_at.has_value();
+      for (size_t i = 0; all && i < in.mistakes.size(); ++i) {
+        const auto mk_at = try_work({}, in.mistakes[i], Mistake::None, nullptr, finer);
+        all = mk_at && tells_apart(*key_at, *mk_at, q);
+      }
+      if (all) in.decimals = k;
+    }
+    indistinct_.push_back(std::move(in));
+  }
+}
+
+bool Marker::tells_apart(const Worked& key, const Worked& mistaken, QuantityId q) const {
+  const std::string& id = key_.quantity(q).name;
+  const auto own = mistaken.d().find(id);
+  const auto named = range(mistaken, id), accepted = range(key, id);
+  if (!own || !named || !accepted) return true;
+  const Value& right = key.value(q);
+  return !within(right, *named) && !within(mistaken.value(*own), *accepted);
+}
+
+void warn_indistinct(const Marker& marker, const std::string& file, std::ostream& out, std::set<std::string>* said) {
+  for (const Indistinct& in : marker.indistinct()) {
+    if (said && !said->insert(indistinct_warning("", marker.rules().tolerance, in)).second) continue;
+    out << indistinct_warning(file, marker.rules().tolerance, in) << '\n';
+  }
+}
+
+std::string indistinct_warning(const std::string& file, const Tolerance& t, const Indistinct& in) {
+  std::vector<std::string> which;
+  for (Mistake m : in.mistakes)
+    which.push_back(fmt::format("{} (a student who {})", mistake_code(m), mistake_summary(m)));
+  std::string listed = which.back();
+  if (which.size() > 1) {
+    which.pop_back();
+    listed = fmt::format("{} or {}", fmt::join(which, ", "), listed);
+  }
+  std::string out = fmt::format("{}: under {}, {} cannot tell the right answer from {}", file, t.spec(), in.id, listed);
+  if (in.decimals) {
+    Tolerance finer = t;
+    finer.digits = *in.decimals;
+    out += fmt::format("; {} tells them apart", finer.spec());
+  } else if (t.mode == Tolerance::Mode::Rounding || t.mode == Tolerance::Mode::Decimals) {
+    out += "; no number of places up to 10 tells them apart";
+  } else {
+    out += "; a tighter tolerance may tell them apart";
+  }
+  return out;
 }
 
 std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivation& shape,
@@ -277,8 +354,8 @@ std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivatio
     const MaybeQuantity own = from_key ? (*from_key)[a.q] : a.q;
     if (own) at[*own] = &a.value, spread[*own] = &a.spread;
   }
-  auto n = rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()),
-                  &spread);
+  auto n =
+      rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()), &spread);
   if (!n) return std::nullopt;
   Side s;
   s.d = &shape;
@@ -320,8 +397,9 @@ Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std
   for (const Answer& a : bound) {  // what each answer stands for, by the solved derivation's QuantityId
     if (const auto own = solved->find(key_.quantity(a.q).name)) s.n.spread.emplace_back(*own, a.spread);
   }
-  std::sort(s.n.spread.begin(), s.n.spread.end(),
-            [](const std::pair<QuantityId, Value>& x, const std::pair<QuantityId, Value>& y) { return x.first < y.first; });
+  std::sort(
+      s.n.spread.begin(), s.n.spread.end(),
+      [](const std::pair<QuantityId, Value>& x, const std::pair<QuantityId, Value>& y) { return x.first < y.first; });
   s.natural = own_natural.get();
   if (!bound.empty() && resolved_.size() < kResolvedKept) {  // kept for the students after
     Resolved r{options.mistake,       options.also,      options.carry,
@@ -490,7 +568,7 @@ std::vector<Marker::MistakenValue> Marker::mistaken_values(const std::string& id
   for (const Mistaken& mk : mistaken_) {
     if (!mk.affected[*q]) continue;
     const auto named = range(mk.worked, id);
-    if (!named) continue;
+    if (!named || within(key_.quantity(*q).value, *named)) continue;  // never named: it cannot be told from the key
     out.push_back({mk.mistake, mk.worked.value(*mk.worked.d().find(id)), *named, mistake_message(mk.worked, id)});
   }
   return out;
@@ -566,8 +644,8 @@ std::string channels_off(const Derivation& key, const Value& given, const Value&
 struct Marker::Marking {
   const Submission& sub;
   bool words;
-  Bound all;                                                          // in derivation order
-  std::vector<const Value*> answer;                                   // by the key's QuantityId
+  Bound all;                         // in derivation order
+  std::vector<const Value*> answer;  // by the key's QuantityId
   std::vector<char> correct;  // by the key's QuantityId: an answer marked correct (they are marked in derivation order)
   std::optional<std::optional<Worked>> theirs;                        // the key's trees on all of them
   std::vector<std::optional<std::optional<Worked>>> theirs_mistaken;  // each mistake's, sized when first needed
@@ -762,14 +840,15 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
           v.used.push_back(name);
           shown.push_back(equals(key_, name, *m.answer[*key_.find(name)]));
         }
-        v.message = all_correct ? fmt::format("Correct: it follows from your {}, {} right as you wrote {} (worked "
-                                              "unrounded, the key gives {}).",
-                                              and_list(shown), used.size() == 1 ? "which is" : "each",
-                                              used.size() == 1 ? "it" : "them", as_math(key_, *v.expected))
-                                : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                                              as_math(key_, *v.expected), and_list(shown),
-                                              used.size() == 1 ? "gives" : "give",
-                                              equals(key_, id, from_theirs->value(own)));
+        v.message = all_correct
+                        ? fmt::format(
+                              "Correct: it follows from your {}, {} right as you wrote {} (worked "
+                              "unrounded, the key gives {}).",
+                              and_list(shown), used.size() == 1 ? "which is" : "each", used.size() == 1 ? "it" : "them",
+                              as_math(key_, *v.expected))
+                        : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
+                                      as_math(key_, *v.expected), and_list(shown), used.size() == 1 ? "gives" : "give",
+                                      equals(key_, id, from_theirs->value(own)));
       }
       return;
     }
@@ -883,7 +962,17 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
   for (const auto& [id, v] : sub.answers) {
     while (next < steps.size() && key_.name(steps[next]) != id) ++next;
     m.all.push_back({next < steps.size() ? steps[next].quantity : *key_.find(id), v, v});
-    for (int c = 0; c < v.size(); ++c) m.all.back().spread[c] = half_unit(decimals_written(format_given(v[c])));
+    // What it stands for: every number that rounds to it at the places typed (where the
+    // reader kept the text; else at least the problem's places).
+    const std::vector<std::string>* typed = m.all.size() <= sub.typed.size() && sub.typed[m.all.size() - 1].first == id
+                                                ? &sub.typed[m.all.size() - 1].second
+                                                : typed_of(sub.typed, id);
+    for (int c = 0; c < v.size(); ++c) {
+      const int places = typed && static_cast<size_t>(c) < typed->size()
+                             ? decimals_written((*typed)[c])
+                             : std::max(decimals_written(format_given(v[c])), key_.decimals());
+      m.all.back().spread[c] = half_unit(places);
+    }
     if (next == steps.size()) next = 0;
   }
   for (const Answer& a : m.all) m.answer[a.q] = &a.value;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -106,6 +107,19 @@ struct IllConditioned {
   std::optional<int> decimals;  // the fewest places at which it would be pinned (none up to 10)
 };
 
+// A required step at which the tolerance cannot tell a named mistake from the right answer:
+// the mistake's value is accepted as correct, or the range within which it would be named
+// holds the key's value (so it is never named there). The lecturer is told (check's report,
+// a warning line from solve, vary and check); a finer rounding may tell them apart.
+struct Indistinct {
+  std::string id;
+  std::vector<Mistake> mistakes;  // in the table's order
+  std::optional<int> decimals;  // under rounding:K or decimals:K, the fewest places that tell all apart (none up to 10)
+};
+// "p.json: under rounding:2, phong.I_P cannot tell the right answer from missing-ambient (a
+// student who left out the ambient term I_a k_a); rounding:3 tells them apart": one line.
+std::string indistinct_warning(const std::string& file, const Tolerance& t, const Indistinct& i);
+
 // Two mistakes whose values lie within this many half-widths of their ranges as close to a
 // student's number are a tie, which goes to the one first in the table (all_mistakes()).
 inline constexpr double kMistakeTie = 1e-3;
@@ -124,6 +138,12 @@ inline bool closer_mistake(double offset, double best) { return offset < best - 
 // each mistake are worked out once; a submission's numbers are then worked through the same
 // trees (check/rework.h), and only the ranges its verdicts need are found, so marking many
 // submissions is quick.
+class Marker;
+// Writes indistinct_warning's line for each of the marker's indistinct steps to out; with
+// `said`, only a line not said before but for its file (a class's variants of one template).
+void warn_indistinct(const Marker& marker, const std::string& file, std::ostream& out,
+                     std::set<std::string>* said = nullptr);
+
 class Marker {
  public:
   Marker(Problem problem, const std::optional<std::string>& tolerance = std::nullopt);
@@ -138,6 +158,7 @@ class Marker {
   // vector), or nothing when the table has no such entry.
   std::optional<ValueKind> table_entry_kind(const std::string& id) const;
   const std::vector<IllConditioned>& ill_conditioned() const { return ill_conditioned_; }
+  const std::vector<Indistinct>& indistinct() const { return indistinct_; }
 
   Submission load(const std::string& path) const;
   // Not for several threads at once on one Marker: it keeps the derivations it solves again
@@ -285,6 +306,10 @@ class Marker {
   Ranges key_natural_;
   Ranges key_ranges_;
   std::vector<IllConditioned> ill_conditioned_;
+  std::vector<Indistinct> indistinct_;
+  // Whether the tolerance t tells mistake mk (made on the key's numbers, at t) from the key at
+  // step q: each value outside the other's range.
+  bool tells_apart(const Worked& key, const Worked& mistaken, QuantityId q) const;
   Ranges key_plain_ranges_;        // key_ranges_ without rounding inside a formula
   std::vector<char> inner_wider_;  // by QuantityId: whether key_ranges_ is wider than key_plain_ranges_
   // The entries of the key's scan-line table that are no step of the derivation (the pixels

@@ -258,10 +258,13 @@ MoodleQuestion moodle_question(const Marker& marker, const std::string& category
   return q;
 }
 
-std::string moodle_bank(const std::vector<Problem>& problems) {
+std::string moodle_bank(const std::vector<Problem>& problems, std::ostream* warn) {
   std::vector<Marker> markers;
   markers.reserve(problems.size());
-  for (const auto& p : problems) markers.emplace_back(p);
+  for (const auto& p : problems) {
+    markers.emplace_back(p);
+    if (warn) warn_indistinct(markers.back(), p.file, *warn);
+  }
   std::vector<MoodleQuestion> questions;
   for (const auto& m : markers) {
     // A variant goes with the others of its template, so that a quiz can draw one at random.

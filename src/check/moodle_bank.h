@@ -26,6 +26,8 @@ MoodleQuestion moodle_question(const Marker& marker, const std::string& category
 // The bank of the problems, one category each, named after the problem file's stem (the
 // title for standard input); the variants of one template (`shadestep vary`) share the
 // category named after the template's stem. The problems are solved by the Marker of each.
-std::string moodle_bank(const std::vector<Problem>& problems);
+// With `warn`, a line there for each step whose boxes cannot tell a named mistake from the
+// right answer (warn_indistinct).
+std::string moodle_bank(const std::vector<Problem>& problems, std::ostream* warn = nullptr);
 
 }  // namespace shadestep

@@ -201,12 +201,22 @@ nlohmann::json check_json(const Marker& marker, const Report& report) {
                                {"accepted", {ill.accepted[0].lo, ill.accepted[0].hi}},
                                {"decimals", ill.decimals ? nlohmann::json(*ill.decimals) : nlohmann::json()}});
   }
+  // The steps at which the tolerance cannot tell a named mistake from the right answer.
+  nlohmann::json indistinct = nlohmann::json::array();
+  for (const auto& in : marker.indistinct()) {
+    nlohmann::json codes = nlohmann::json::array();
+    for (Mistake m : in.mistakes) codes.push_back(mistake_code(m));
+    indistinct.push_back({{"id", in.id},
+                          {"mistakes", codes},
+                          {"decimals", in.decimals ? nlohmann::json(*in.decimals) : nlohmann::json()}});
+  }
   return {{"format", "shadestep-check/1"},
           {"student", report.student.empty() ? nlohmann::json() : nlohmann::json(report.student)},
           {"file", report.file},
           {"tolerance", marker.rules().tolerance.spec()},
           {"repeated_mistake", marker.rules().repeated_once ? "once" : "every"},
           {"ill_conditioned", ill_conditioned},
+          {"indistinct", indistinct},
           {"score", report.score},
           {"max", report.max},
           {"verdicts", verdicts}};

@@ -288,8 +288,9 @@ DocumentText json_document(const std::vector<Derivation>& derivations) {
 
 DocumentText render(const SolveArgs& a, const std::vector<Problem>& problems,
                     const std::vector<Derivation>& derivations, const std::vector<std::string>& svgs,
-                    const std::string& output, const std::vector<std::optional<DrawnPictures>>& pictures = {}) {
-  if (a.format == Format::Moodle) return {moodle_bank(problems), {}, TableFormat::Markdown};
+                    const std::string& output, const std::vector<std::optional<DrawnPictures>>& pictures = {},
+                    std::ostream* warn = nullptr) {
+  if (a.format == Format::Moodle) return {moodle_bank(problems, warn), {}, TableFormat::Markdown};
   if (a.format == Format::Json) return json_document(derivations);
   std::vector<DocumentProblem> entries;
   for (size_t i = 0; i < problems.size(); ++i) {
@@ -348,18 +349,30 @@ DocumentText typeset(DocumentText content, const std::string& output,
   return content;
 }
 
-Problem load_and_solve(const std::string& file, const SolveOptions& options, std::vector<Derivation>& derivations) {
+// With `warn`, a problem to be marked (it has a "checking" object, or the key is a Moodle
+// bank) gets a line there for each step at which its tolerance cannot tell a named mistake
+// from the right answer.
+Problem load_and_solve(const std::string& file, const SolveOptions& options, std::vector<Derivation>& derivations,
+                       std::ostream* warn) {
   Problem p = apply_options(load_problem(file), options);
   SolveOptions limits;  // the options are applied already; what is left is the table's limit
   limits.max_pixels = options.max_pixels;
   derivations.push_back(solve(p, limits));
   validate_checking(p, derivations.back());  // a typo in "checking" fails here, not in check
+  if (warn && p.checking.given) warn_indistinct(Marker(p), file, *warn);
   return p;
+}
+
+// Where solve warns about marking: a key (not the statement alone) of a problem that will be
+// marked, as one with a "checking" object will (load_and_solve asks it). A Moodle bank's
+// boxes are marked as check marks, and its lines come from moodle_bank.
+std::ostream* warn_of(const SolveArgs& a, std::ostream& err) {
+  return a.part == Part::Statement || a.format == Format::Moodle ? nullptr : &err;
 }
 
 // -o FILE without figures, pictures or a template of one's own: each problem is read, solved, rendered and written
 // in turn into a temporary file, renamed to FILE at the end; a bad problem takes it away.
-void stream_solve(const SolveArgs& a, const SolveOptions& options, const InputFiles& inputs) {
+void stream_solve(const SolveArgs& a, const SolveOptions& options, const InputFiles& inputs, std::ostream* warn) {
   write_file_streamed(
       a.output,
       [&](std::ostream& out) {
@@ -380,7 +393,7 @@ void stream_solve(const SolveArgs& a, const SolveOptions& options, const InputFi
         if (a.format == Format::Json && set) sink("[");
         for (size_t i = 0; i < a.files.size(); ++i) {
           std::vector<Derivation> derivations;
-          const Problem p = load_and_solve(a.files[i], options, derivations);
+          const Problem p = load_and_solve(a.files[i], options, derivations, warn);
           check_output_least_size(a.output, scan_tables_least_size({&derivations[0]}, tables));
           if (writer) {
             writer->add({&p, &derivations[0], document_figure(a, p, "", a.output)});
@@ -416,14 +429,14 @@ int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err
   for (size_t i = 0; i < a.files.size(); ++i) {
     try {
       std::vector<Derivation> derivations;
-      const std::vector<Problem> problems{load_and_solve(a.files[i], options, derivations)};
+      const std::vector<Problem> problems{load_and_solve(a.files[i], options, derivations, warn_of(a, err))};
       const std::vector<std::string> svg = svgs.empty() ? svgs : std::vector<std::string>{svgs[i]};
       if (!svg.empty() && has_figure(problems[0])) {
         write_file_atomically(svg[0], figure_svg(figure_layout(problems[0])), inputs);
       }
       const auto pictures = stems.empty() ? std::vector<std::optional<DrawnPictures>>(1)
                                           : draw_all({a.files[i]}, {stems[i]}, problems, derivations, err);
-      DocumentText content = render(a, problems, derivations, svg, outputs[i], pictures);
+      DocumentText content = render(a, problems, derivations, svg, outputs[i], pictures, &err);
       if (a.pdf) content = typeset(std::move(content), outputs[i], pictures, err);
       write_pictures(a, pictures, inputs);
       emit(content, outputs[i], inputs, err);
@@ -504,21 +517,21 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
   const bool to_file = !a.output.empty() && a.output != "-";
   if (to_file && !pdf && a.figures.empty() && a.pictures.empty() && a.template_path.empty() &&
       a.format != Format::Moodle) {
-    stream_solve(a, options, inputs);
+    stream_solve(a, options, inputs, warn_of(a, err));
     return kExitOk;
   }
   // Standard output, a PDF, or a document with files beside it: solved whole first, so that
   // a bad problem anywhere leaves nothing written.
   std::vector<Problem> problems;
   std::vector<Derivation> derivations;
-  for (const auto& file : a.files) problems.push_back(load_and_solve(file, options, derivations));
+  for (const auto& file : a.files) problems.push_back(load_and_solve(file, options, derivations, warn_of(a, err)));
 
   const std::vector<std::string> svgs =
       a.figures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.figures, ".svg");
   const auto pictures =
       draw_all(a.files, a.pictures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.pictures, ""),
                problems, derivations, err);
-  DocumentText content = render(a, problems, derivations, svgs, a.output, pictures);
+  DocumentText content = render(a, problems, derivations, svgs, a.output, pictures, &err);
   if (a.format == Format::Json) {
     emit(content, a.output, inputs, out);
     return kExitOk;
@@ -616,8 +629,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   set_max_output_bytes(command == "solve" ? solve_args.max_output : check_args.max_output);
   try {
     if (command == "solve") return run_solve(solve_args, out, err);
-    if (command == "check") return run_check(check_args, out);
-    if (command == "vary") return run_vary(vary_args, out);
+    if (command == "check") return run_check(check_args, out, err);
+    if (command == "vary") return run_vary(vary_args, out, err);
     if (command == "blank") return run_blank(blank_args, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";

@@ -312,17 +312,17 @@ void write_report(const CheckArgs& a, const Marker& marker, const Report& report
     write_file_atomically(a.output, content, inputs);
 }
 
-int run_check(CheckArgs a, std::ostream& out) {
+int run_check(CheckArgs a, std::ostream& out, std::ostream& err) {
   format_from_output(
       a.format, a.format_option->count() > 0, a.output, kCheckFormats,
       [](const std::string& word, CheckArgs::Format) { return "." + word; },
       [](CheckArgs::Format, CheckArgs::Format) { return false; });
   check_options(a);
-  if (!a.moodle_responses.empty()) return run_check_moodle(a, out);
+  if (!a.moodle_responses.empty()) return run_check_moodle(a, out, err);
   if (!a.variants.empty() && !a.problem.empty()) {  // no PROBLEM: every file named is a submission
     std::vector<std::string> submissions{a.problem};
     submissions.insert(submissions.end(), a.submissions.begin(), a.submissions.end());
-    return run_check_variants(a, expand(submissions), out);
+    return run_check_variants(a, expand(submissions), out, err);
   }
   if (a.problem.empty() || a.submissions.empty()) {
     throw UsageError(a.variants.empty() ? "check needs PROBLEM and ANSWERS…"
@@ -335,6 +335,7 @@ int run_check(CheckArgs a, std::ostream& out) {
     throw UsageError("-o writes one report; with --gradebook the marks go to the CSV");
   }
   const Marker marker(load_problem_first(a), a.tolerance.empty() ? std::nullopt : std::optional(a.tolerance));
+  warn_indistinct(marker, marker.problem().file, err);
   if (!a.gradebook.empty()) return run_gradebook(a, marker, out);
 
   const std::string& file = a.submissions[0];

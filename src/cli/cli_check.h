@@ -40,7 +40,9 @@ void add_check(CLI::App& app, CheckArgs& args);
 
 // Runs it: 0 when every required step of every submission is correct or follow-through,
 // 1 otherwise. Bad input throws InputError, a misuse of the options UsageError (exit 2).
-int run_check(CheckArgs args, std::ostream& out);
+// Lines for the lecturer (warn_indistinct: a step that cannot tell a named mistake from the
+// right answer) go to err, once per problem or variant.
+int run_check(CheckArgs args, std::ostream& out, std::ostream& err);
 
 // A marked submission, the marker that marked it (for its report), and the student's
 // identity in a gradebook for Moodle (empty: the report's name).
@@ -104,6 +106,6 @@ void write_report(const CheckArgs& a, const Marker& marker, const Report& report
                   const std::vector<std::string>& inputs, std::ostream& out);
 
 // `check --moodle-responses FILE [PROBLEM | --variants DIR] --gradebook CSV` (cli_moodle.cpp).
-int run_check_moodle(const CheckArgs& a, std::ostream& out);
+int run_check_moodle(const CheckArgs& a, std::ostream& out, std::ostream& err);
 
 }  // namespace shadestep

@@ -80,7 +80,7 @@ class Attempts {
 
 }  // namespace
 
-int run_check_moodle(const CheckArgs& a, std::ostream& out) {
+int run_check_moodle(const CheckArgs& a, std::ostream& out, std::ostream& err) {
   if (a.gradebook.empty()) {
     throw UsageError("--moodle-responses marks a quiz's attempts: give --gradebook FILE to write the marks to");
   }
@@ -100,10 +100,11 @@ int run_check_moodle(const CheckArgs& a, std::ostream& out) {
   std::optional<Marker> plain;
   std::vector<std::string> inputs{a.moodle_responses};
   if (!a.variants.empty()) {
-    variants.emplace(a.variants, tolerance);
+    variants.emplace(a.variants, tolerance, &err);
     for (const auto& [student, file] : variants->by_student()) inputs.push_back(file);
   } else {
     plain.emplace(load_problem(a.problem), tolerance);
+    warn_indistinct(*plain, a.problem, err);
     inputs.push_back(a.problem);
   }
   const Attempts attempts(a, responses);

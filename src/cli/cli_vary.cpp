@@ -40,7 +40,7 @@ void add_vary(CLI::App& app, VaryArgs& a) {
   vary->add_option("--out-dir", a.out_dir, "The folder to write the variants into")->required();
 }
 
-int run_vary(const VaryArgs& a, std::ostream& out) {
+int run_vary(const VaryArgs& a, std::ostream& out, std::ostream& err) {
   if (a.count == 0 && a.roster.empty()) throw UsageError("vary needs --count N or --roster roster.csv");
   const VaryTemplate t = load_template(a.template_path);
   std::vector<Student> students;
@@ -71,12 +71,17 @@ int run_vary(const VaryArgs& a, std::ostream& out) {
     for (const auto& w : written) fs::remove(w, ec);
     throw;
   }
+  // Each variant as check will mark it: the steps its tolerance cannot tell from a mistake.
+  std::set<std::string> warned;
+  for (const auto& v : variants) {
+    warn_indistinct(Marker(parse_problem(nlohmann::json::parse(v.text), t.name)), t.name, err, &warned);
+  }
   out << fmt::format("{} variants of {} in {}\n", variants.size(), escape_controls(t.name), escape_controls(a.out_dir));
   return kExitOk;
 }
 
-VariantMarkers::VariantMarkers(const std::string& dir, const std::optional<std::string>& tolerance)
-    : dir_(dir), tolerance_(tolerance) {
+VariantMarkers::VariantMarkers(const std::string& dir, const std::optional<std::string>& tolerance, std::ostream* warn)
+    : dir_(dir), tolerance_(tolerance), warn_(warn) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir, "", "--variants needs the folder `shadestep vary` wrote");
   std::vector<std::string> files;
@@ -106,6 +111,7 @@ const Marker& VariantMarkers::marker(const std::string& file) {
   auto it = std::find_if(markers_.begin(), markers_.end(), [&](const auto& m) { return m.first == file; });
   if (it == markers_.end()) {
     auto made = std::make_unique<const Marker>(load_problem(file), tolerance_);
+    if (warn_) warn_indistinct(*made, file, *warn_, &warned_);
     if (markers_.size() == kMarkersKept) markers_.pop_back();
     it = markers_.emplace(markers_.end(), file, std::move(made));
   }
@@ -174,12 +180,13 @@ bool all_emails(const std::map<std::string, std::string>& by_student) {
 
 }  // namespace
 
-int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submissions, std::ostream& out) {
+int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submissions, std::ostream& out,
+                       std::ostream& err) {
   const std::optional<std::string> tolerance = a.tolerance.empty() ? std::nullopt : std::optional(a.tolerance);
   if (a.gradebook.empty() && submissions.size() != 1) {
     throw UsageError("--variants marks a class: give --gradebook FILE to write the marks to");
   }
-  VariantMarkers variants(a.variants, tolerance);
+  VariantMarkers variants(a.variants, tolerance, &err);
   if (a.gradebook.empty()) return check_one_variant(a, variants, submissions[0], out);
   if (!a.output.empty()) throw UsageError("-o writes one report; with --gradebook the marks go to the CSV");
   std::vector<std::string> inputs = submissions;

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,7 +36,8 @@ void add_vary(CLI::App& app, VaryArgs& args);
 
 // Writes DIR/STEM-ID.json for each student, the id made safe for a file name (or
 // STEM-001.json, … with --count), all or none.
-int run_vary(const VaryArgs& args, std::ostream& out);
+// Each variant's lines of warn_indistinct go to err, a line the same but for its file once.
+int run_vary(const VaryArgs& args, std::ostream& out, std::ostream& err);
 
 // The variants in a folder `vary` wrote, by student (every *.json there must be one, and no
 // student have two), and the markers of the variants last marked against: a student's
@@ -43,7 +45,9 @@ int run_vary(const VaryArgs& args, std::ostream& out);
 // key and every mistaken derivation).
 class VariantMarkers {
  public:
-  VariantMarkers(const std::string& dir, const std::optional<std::string>& tolerance);
+  // With warn, the lines of warn_indistinct for each variant when its marker is first made,
+  // a line the same but for the variant's file once.
+  VariantMarkers(const std::string& dir, const std::optional<std::string>& tolerance, std::ostream* warn = nullptr);
   const std::map<std::string, std::string>& by_student() const { return by_student_; }
   // The variant file of the student, or nullptr.
   const std::string* file_of(const std::string& student) const;
@@ -60,11 +64,14 @@ class VariantMarkers {
   std::optional<std::string> tolerance_;
   std::map<std::string, std::string> by_student_;
   std::vector<std::pair<std::string, std::unique_ptr<const Marker>>> markers_;  // the latest first
+  std::ostream* warn_;
+  std::set<std::string> warned_;  // the lines said, without their file
 };
 
 // `check --variants DIR SUBMISSIONS… --gradebook CSV`: each submission marked against the
 // variant in DIR whose "variant" names its "student"; one with no variant is an error row.
 // Without --gradebook, one submission, whose report is written to -o (or standard output).
-int run_check_variants(const CheckArgs& args, const std::vector<std::string>& submissions, std::ostream& out);
+int run_check_variants(const CheckArgs& args, const std::vector<std::string>& submissions, std::ostream& out,
+                       std::ostream& err);
 
 }  // namespace shadestep

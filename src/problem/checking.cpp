@@ -113,6 +113,7 @@ Checking parse_checking(const JsonReader& checking, int decimals) {
   const JsonReader c = checking.plain();
   c.require_object({"tolerance", "required", "weights", "follow_through_credit", "repeated_mistake"});
   Checking out;
+  out.given = true;
   if (c.has("tolerance")) {
     const JsonReader t = c.at("tolerance");
     out.tolerance = parse_tolerance(t.string(), decimals, c.file(), t.pointer());

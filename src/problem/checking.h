@@ -44,6 +44,7 @@ struct WrittenId {
 };
 
 struct Checking {
+  bool given = false;  // the problem has a "checking" object: it is meant to be marked
   std::optional<Tolerance> tolerance;
   std::optional<std::vector<WrittenId>> required;     // default: each technique's final intensity
   std::vector<std::pair<WrittenId, double>> weights;  // marks of required steps (default 1)
