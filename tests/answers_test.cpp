@@ -69,7 +69,7 @@ TEST_CASE("More than 100,000 answer ids are refused without marking them", "[ans
   CHECK(r.err == file + ": /answers: 500000 answers; at most 100000 are read, and this derivation has 39 steps\n");
   // 100,000 are read: each an unknown step, reported, and the run fails on the missing ones.
   const CliResult at_limit = run_check({kRogers, dir.write("limit.json", answers(100000)), "--format", "json"});
-  CHECK(at_limit.err == "");
+  CHECK(shadestep::testing::without_notes(at_limit.err) == "");
   CHECK(at_limit.status == 1);
   CHECK(nlohmann::json::parse(at_limit.out)["verdicts"].size() == 100000 + 3);
   CHECK(run_check({kRogers, dir.write("over.json", answers(100001))}).err ==

@@ -34,7 +34,9 @@ EXPECTED = {
     "phong.N_P": "correct",
     "phong.NdotL_P": "incorrect",      # 0.97 is their N_P's z used as it is: the key's unit normal gives 0.9614,
                                        # and from their N_P renormalised, 0.97/1.009 = 0.96 (named: no-renormalize)
-    "phong.R_P": "incorrect",          # z = 0.87: from their N.L = 0.97 and the unit normal, 2 x 0.97 x 0.961 - 1 = 0.865
+    "phong.R_P": "follow-through",     # z = 0.87: from their N.L = 0.97 (incorrect) and their N_P made unit,
+                                       # 2 x 0.97 x 0.9615 - 1 = 0.8653, which rounds to 0.87 (issue 28: and their
+                                       # 0.97 stands for anything in [0.965, 0.975])
     "phong.I_P": "incorrect",          # the notes' 4.65; from their R_P and N.L it would be 4.60, the key is 4.49
 }
 

@@ -854,30 +854,35 @@ TEST_CASE("a mistake's message prints its value and the right one to more places
     return out;
   };
   const std::regex worked(R"(Worked that way, \$.* = (-?[0-9.]+)\$; the right value is (-?[0-9.]+)\.$)");
+  // A mistake is listed only where it can be told from the key (its range does not hold the
+  // key's value, issue 28): 3.272 where the key is 3.268 can, since 3.27 is the key's own.
   for (const char* name : {"two-lights", "diamond-lamp-and-eye"}) {
-    std::ifstream in(std::string(SHADESTEP_SOURCE_DIR "/problems/") + name + ".json");
-    const Marker marker(parse_problem(nlohmann::json::parse(in), std::string(name) + ".json"));
-    int longer = 0;
-    for (const auto& id : marker.rules().required) {
-      for (const auto& m : marker.mistaken_values(id)) {
-        // A mistake that leaves the value as it is (a normal already of length 1) is never
-        // named, the accepted range holding its value: its message keeps the problem's places.
-        const Value& key = marker.key().quantity(*marker.key().find(id)).value;
-        bool moves = false;
-        for (int c = 0; c < key.size(); ++c) moves = moves || std::fabs(m.value[c] - key[c]) > 1e-9;
-        if (!moves) continue;
-        std::smatch match;
-        const std::string message = markdown(m.message);
-        if (!std::regex_search(message, match, worked)) continue;
-        INFO(name << " " << id << ": " << message);
-        CHECK(match[1].str() != match[2].str());
-        // Both to the same places: the problem's 2, or more.
-        const std::string wrong = match[1].str(), right = match[2].str();
-        CHECK(wrong.size() - wrong.find('.') == right.size() - right.find('.'));
-        if (right.size() - right.find('.') > 3) ++longer;
+    for (const bool tight : {false, true}) {
+      std::ifstream in(std::string(SHADESTEP_SOURCE_DIR "/problems/") + name + ".json");
+      const Marker marker(parse_problem(nlohmann::json::parse(in), std::string(name) + ".json"),
+                          tight ? std::optional<std::string>("abs:0.0001") : std::nullopt);
+      int longer = 0;
+      for (const auto& id : marker.rules().required) {
+        for (const auto& m : marker.mistaken_values(id)) {
+          const Value& key = marker.key().quantity(*marker.key().find(id)).value;
+          CHECK_FALSE(within(key, m.named));  // listed only where it can be told from the key
+          bool moves = false;
+          for (int c = 0; c < key.size(); ++c) moves = moves || std::fabs(m.value[c] - key[c]) > 1e-9;
+          if (!moves) continue;
+          std::smatch match;
+          const std::string message = markdown(m.message);
+          if (!std::regex_search(message, match, worked)) continue;
+          INFO(name << " " << id << ": " << message);
+          CHECK(match[1].str() != match[2].str());
+          // Both to the same places: the problem's 2, or more.
+          const std::string wrong = match[1].str(), right = match[2].str();
+          CHECK(wrong.size() - wrong.find('.') == right.size() - right.find('.'));
+          if (right.size() - right.find('.') > 3) ++longer;
+        }
       }
+      INFO(name << (tight ? " at abs:0.0001" : ""));
+      if (tight) CHECK(longer > 0);  // at rounding:2, two-lights has no such mistake left that can be told apart
     }
-    CHECK(longer > 0);
   }
 }
 
@@ -998,10 +1003,19 @@ TEST_CASE("A mistake named far from the value it works out says the range it rea
   }
   CHECK(quiz);
 
-  // Another tolerance: abs:0.2 names swapped weights within 7.136 ± 0.2, [6.94, 7.34], said as such.
+  // Another tolerance: abs:0.2 would name swapped weights within 7.136 ± 0.2, [6.94, 7.34],
+  // which holds the key's 6.98: it cannot be told from a right answer, so it is named nowhere,
+  // and the lecturer is told so (issue 28).
   const Marker abs(rogers_variant({{"tolerance", "abs:0.2"}}));
-  CHECK(plain_message(mark(abs, R"({"answers": {"gouraud.I_P": 7.33}})"), "gouraud.I_P") ==
-        prefix + "and within the tolerance anything in $[6.94, 7.34]$; the right value is 6.98.");
+  CHECK(mark(abs, R"({"answers": {"gouraud.I_P": 7.33}})").verdicts[0].mistake != Mistake::SwappedWeights);
+  bool warned = false;
+  for (const Indistinct& in : abs.indistinct()) {
+    if (in.id == "gouraud.I_P") {
+      warned = std::find(in.mistakes.begin(), in.mistakes.end(), Mistake::SwappedWeights) != in.mistakes.end();
+      CHECK_FALSE(in.decimals);  // abs:A has no places to ask for
+    }
+  }
+  CHECK(warned);
   // Where the range stays within 0.1 of the value worked, the value alone is said: abs:0.05.
   const Marker near(rogers_variant({{"tolerance", "abs:0.05"}}));
   CHECK(plain_message(mark(near, R"({"answers": {"gouraud.I_P": 7.17}})"), "gouraud.I_P") ==

@@ -166,7 +166,7 @@ TEST_CASE("solve validates the checking object as check does, step ids included"
   CHECK(r.err == path + ": /checking/required/0: there is no step \"gouraud.I_Z\" (did you mean \"gouraud.I_A\"?)\n");
   r = solve_with({{"required", {"gouraud", "phong"}}, {"weights", {{"gouraud", 2}}}});
   CHECK(r.status == 0);
-  CHECK(r.err.empty());
+  CHECK(shadestep::testing::without_notes(r.err).empty());  // a problem to be marked gets notes on marking
   std::filesystem::remove(path);
 }
 

@@ -96,9 +96,11 @@ TEST_CASE("Every mistake changes a final intensity on at least two problems, and
       for (const auto& [id, I] : finals) {
         const Value given = I.is_array() ? Value::colour({I[0].get<double>(), I[1].get<double>(), I[2].get<double>()})
                                          : Value::number(I.get<double>());
-        if (!within(given, key_ranges[*marker.key().find(id)])) {  // a difference rounding cannot explain
-          sub.answers.emplace_back(id, given);
-        }
+        // A difference rounding cannot explain, and a mistake that can be told from the key (its
+        // range does not hold the key's value): else it is never named (issue 28).
+        const auto listed = marker.mistaken_values(id);
+        const bool told = std::any_of(listed.begin(), listed.end(), [&](const auto& mv) { return mv.mistake == m; });
+        if (!within(given, key_ranges[*marker.key().find(id)]) && told) sub.answers.emplace_back(id, given);
       }
       if (sub.answers.empty()) continue;  // this mistake makes no difference here
       ++named_on[m];

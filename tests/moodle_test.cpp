@@ -166,7 +166,8 @@ TEST_CASE("moodle_accepts keeps 14 significant digits and adds 1e-14 of the valu
 
 TEST_CASE("the bank's answers name what check names for every number probed, in Moodle's order", "[moodle]") {
   // rogers-blinn's phong.I_P: 4.742 lies past the accepted range's top, in the range of
-  // no-renormalize, whose value (4.62) the accepted range holds.
+  // no-renormalize, whose value (4.62) the accepted range holds: it cannot be told from the
+  // key, so it is named nowhere (issue 28), in the bank as in check.
   const Problem blinn = load_file(SHADESTEP_SOURCE_DIR "/problems/rogers-blinn.json");
   {
     const Marker marker(blinn);
@@ -175,9 +176,8 @@ TEST_CASE("the bank's answers name what check names for every number probed, in 
     const size_t at = std::find(required.begin(), required.end(), "phong.I_P") - required.begin();
     REQUIRE(at < required.size());
     const MoodleAnswer* hit = first_match(q.steps[at].boxes[0], 4.742);
-    REQUIRE(hit != nullptr);
-    CHECK(hit->percent == 0);
-    CHECK(hit->feedback.rfind("You used the interpolated normal", 0) == 0);
+    CHECK((hit == nullptr || (hit->percent == 0 && hit->feedback.rfind("You used the interpolated normal", 0) != 0)));
+    for (const auto& mv : marker.mistaken_values("phong.I_P")) CHECK(mv.mistake != Mistake::NoRenormalize);
   }
   std::vector<Problem> problems{load_file(kRogers), blinn, load_file(SHADESTEP_SOURCE_DIR "/problems/two-lights.json")};
   shadestep::testing::TempDir dir;
@@ -333,8 +333,9 @@ TEST_CASE("solve --format moodle --out-dir writes STEM.xml, and a bad problem is
   CHECK(r.status == 2);
   CHECK(std::filesystem::exists(dir.path / "out" / "rogers-surface.xml"));
   CHECK(!std::filesystem::exists(dir.path / "out" / "bad.xml"));
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-  CHECK(r.err.rfind(bad + ": ", 0) == 0);
+  const std::string err = shadestep::testing::without_notes(r.err);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  CHECK(err.rfind(bad + ": ", 0) == 0);
   const CliResult one = shadestep::testing::run({"solve", bad, "--format", "moodle"});
   CHECK(one.status == 2);
   CHECK(one.out.empty());

@@ -86,6 +86,21 @@ struct CliResult {
   std::string out, err;
 };
 
+// err without the lecturer's notes on marking (warn_indistinct's lines): what is left is what
+// a test of an error or of a quiet run looks at.
+inline std::string without_notes(const std::string& err) {
+  std::string out;
+  size_t at = 0;
+  while (at < err.size()) {
+    size_t end = err.find('\n', at);
+    end = end == std::string::npos ? err.size() : end + 1;
+    const std::string line = err.substr(at, end - at);
+    if (line.find(" cannot tell the right answer from ") == std::string::npos) out += line;
+    at = end;
+  }
+  return out;
+}
+
 inline CliResult run(const std::vector<std::string>& args) {
   std::ostringstream out, err;
   const int status = run_cli(args, out, err);

@@ -326,8 +326,9 @@ void warn_indistinct(const Marker& marker, const std::string& file, std::ostream
 
 std::string indistinct_warning(const std::string& file, const Tolerance& t, const Indistinct& in) {
   std::vector<std::string> which;
-  for (Mistake m : in.mistakes)
-    which.push_back(fmt::format("{} (a student who {})", mistake_code(m), mistake_summary(m)));
+  // One mistake with what it is; several by their codes (the README's table says each).
+  for (Mistake m : in.mistakes) which.push_back(mistake_code(m));
+  if (which.size() == 1) which[0] += fmt::format(" (a student who {})", mistake_summary(in.mistakes[0]));
   std::string listed = which.back();
   if (which.size() > 1) {
     which.pop_back();

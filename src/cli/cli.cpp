@@ -366,8 +366,11 @@ Problem load_and_solve(const std::string& file, const SolveOptions& options, std
 // Where solve warns about marking: a key (not the statement alone) of a problem that will be
 // marked, as one with a "checking" object will (load_and_solve asks it). A Moodle bank's
 // boxes are marked as check marks, and its lines come from moodle_bank.
-std::ostream* warn_of(const SolveArgs& a, std::ostream& err) {
-  return a.part == Part::Statement || a.format == Format::Moodle ? nullptr : &err;
+std::ostream* warn_of(const SolveArgs& a, std::ostream& notes) {
+  return a.part == Part::Statement || a.format == Format::Moodle ? nullptr : &notes;
+}
+std::ostream* notes_of(const SolveArgs& a, std::ostream& notes) {
+  return a.format == Format::Moodle ? &notes : nullptr;
 }
 
 // -o FILE without figures, pictures or a template of one's own: each problem is read, solved, rendered and written
@@ -412,7 +415,7 @@ void stream_solve(const SolveArgs& a, const SolveOptions& options, const InputFi
 
 // --out-dir: one output per problem file. A bad file is reported by name and skipped; the
 // others are still written, and the exit status says that one failed.
-int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err) {
+int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err, std::ostream& notes) {
   create_folder(a.out_dir, "outputs");
   if (!a.figures.empty()) create_folder(a.figures, "figures");
   const std::vector<std::string> outputs =
@@ -429,14 +432,14 @@ int run_batch(const SolveArgs& a, const SolveOptions& options, std::ostream& err
   for (size_t i = 0; i < a.files.size(); ++i) {
     try {
       std::vector<Derivation> derivations;
-      const std::vector<Problem> problems{load_and_solve(a.files[i], options, derivations, warn_of(a, err))};
+      const std::vector<Problem> problems{load_and_solve(a.files[i], options, derivations, warn_of(a, notes))};
       const std::vector<std::string> svg = svgs.empty() ? svgs : std::vector<std::string>{svgs[i]};
       if (!svg.empty() && has_figure(problems[0])) {
         write_file_atomically(svg[0], figure_svg(figure_layout(problems[0])), inputs);
       }
       const auto pictures = stems.empty() ? std::vector<std::optional<DrawnPictures>>(1)
                                           : draw_all({a.files[i]}, {stems[i]}, problems, derivations, err);
-      DocumentText content = render(a, problems, derivations, svg, outputs[i], pictures, &err);
+      DocumentText content = render(a, problems, derivations, svg, outputs[i], pictures, notes_of(a, notes));
       if (a.pdf) content = typeset(std::move(content), outputs[i], pictures, err);
       write_pictures(a, pictures, inputs);
       emit(content, outputs[i], inputs, err);
@@ -468,7 +471,7 @@ int solve_pages(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   return run_page(a.files, paths_by_stem(a.files, a.out_dir, ".html"), a.reveal, true, out, err);
 }
 
-int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
+int run_solve(SolveArgs a, std::ostream& out, std::ostream& err, std::ostream& notes) {
   const bool format_given = a.format_option->count() > 0;
   // -o FILE.EXT is the format of the row with that extension; a PDF is typeset from --format tex.
   format_from_output(
@@ -510,28 +513,28 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err) {
   options.carry = a.carry;
   options.weights = a.weights;
   options.max_pixels = a.max_pixels;
-  if (!a.out_dir.empty()) return run_batch(a, options, err);
+  if (!a.out_dir.empty()) return run_batch(a, options, err, notes);
   std::vector<std::string> read = a.files;
   read.push_back(a.template_path);
   const InputFiles inputs(read);
   const bool to_file = !a.output.empty() && a.output != "-";
   if (to_file && !pdf && a.figures.empty() && a.pictures.empty() && a.template_path.empty() &&
       a.format != Format::Moodle) {
-    stream_solve(a, options, inputs, warn_of(a, err));
+    stream_solve(a, options, inputs, warn_of(a, notes));
     return kExitOk;
   }
   // Standard output, a PDF, or a document with files beside it: solved whole first, so that
   // a bad problem anywhere leaves nothing written.
   std::vector<Problem> problems;
   std::vector<Derivation> derivations;
-  for (const auto& file : a.files) problems.push_back(load_and_solve(file, options, derivations, warn_of(a, err)));
+  for (const auto& file : a.files) problems.push_back(load_and_solve(file, options, derivations, warn_of(a, notes)));
 
   const std::vector<std::string> svgs =
       a.figures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.figures, ".svg");
   const auto pictures =
       draw_all(a.files, a.pictures.empty() ? std::vector<std::string>{} : paths_by_stem(a.files, a.pictures, ""),
                problems, derivations, err);
-  DocumentText content = render(a, problems, derivations, svgs, a.output, pictures, &err);
+  DocumentText content = render(a, problems, derivations, svgs, a.output, pictures, notes_of(a, notes));
   if (a.format == Format::Json) {
     emit(content, a.output, inputs, out);
     return kExitOk;
@@ -627,10 +630,17 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   const std::string command = app.get_subcommands().front()->get_name();  // require_subcommand(1)
   set_max_output_bytes(command == "solve" ? solve_args.max_output : check_args.max_output);
+  // The lecturer's notes on marking (warn_indistinct) are said once the command has done its
+  // work: a bad input is one line, with nothing before it.
+  std::ostringstream notes;
+  const auto noted = [&](int status) {
+    err << notes.str();
+    return status;
+  };
   try {
-    if (command == "solve") return run_solve(solve_args, out, err);
-    if (command == "check") return run_check(check_args, out, err);
-    if (command == "vary") return run_vary(vary_args, out, err);
+    if (command == "solve") return noted(run_solve(solve_args, out, err, notes));
+    if (command == "check") return noted(run_check(check_args, out, notes));
+    if (command == "vary") return noted(run_vary(vary_args, out, notes));
     if (command == "blank") return run_blank(blank_args, out);
   } catch (const InputError& e) {
     err << e.what() << "\n";
