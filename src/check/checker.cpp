@@ -779,9 +779,12 @@ std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Work
     if (v.repeats.empty()) return message;
     const StepId& there = key_.quantity(*key_.find(v.repeats)).id;
     const bool same_technique = there.technique == key_.quantity(q).id.technique;
-    return fmt::format("The same mistake as at {}{}, which lost its marks there; it is not penalised again. ",
+    // Not penalised again only where follow-through earns the step's whole marks.
+    return fmt::format("The same mistake as at {}{}, which lost its marks there; {}. ",
                        math(key_.quantity(*key_.find(v.repeats)).symbol),
-                       same_technique ? "" : std::string(" of ") + technique_name(there.technique)) +
+                       same_technique ? "" : std::string(" of ") + technique_name(there.technique),
+                       rules_.follow_through_credit >= 1 ? "it is not penalised again"
+                                                         : "here it earns follow-through credit") +
            message;
   }
   const auto own = from_theirs ? from_theirs->d().find(id) : std::nullopt;
@@ -845,7 +848,7 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
                         ? fmt::format(
                               "Correct: it follows from your {}, {} right as you wrote {} (worked "
                               "unrounded, the key gives {}).",
-                              and_list(shown), used.size() == 1 ? "which is" : "each", used.size() == 1 ? "it" : "them",
+                              and_list(shown), used.size() == 1 ? "which is" : "all", used.size() == 1 ? "it" : "them",
                               as_math(key_, *v.expected))
                         : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
                                       as_math(key_, *v.expected), and_list(shown), used.size() == 1 ? "gives" : "give",
@@ -1026,6 +1029,11 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
       v.credit = v.marks * rules_.follow_through_credit;
     report.score += v.credit;
     report.max += v.marks;
+    // The message says what the step earns when that is neither nothing nor all its marks.
+    if (m.words && v.credit > 0 && v.credit < v.marks) {
+      v.message += fmt::format(" This step earns {} of its {} mark{}.", report_parts::score_text(v.credit),
+                               report_parts::score_text(v.marks), v.marks == 1 ? "" : "s");
+    }
   }
   add_as_typed(sub, m.words, report);
   return report;

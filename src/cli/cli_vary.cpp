@@ -74,7 +74,8 @@ int run_vary(const VaryArgs& a, std::ostream& out, std::ostream& err) {
   // Each variant as check will mark it: the steps its tolerance cannot tell from a mistake.
   std::set<std::string> warned;
   for (const auto& v : variants) {
-    warn_indistinct(Marker(parse_problem(nlohmann::json::parse(v.text), t.name)), t.name, err, &warned);
+    warn_indistinct(Marker(parse_problem(nlohmann::json::parse(v.text), a.template_path)), a.template_path, err,
+                    &warned);
   }
   out << fmt::format("{} variants of {} in {}\n", variants.size(), escape_controls(t.name), escape_controls(a.out_dir));
   return kExitOk;
