@@ -250,7 +250,15 @@ TEST_CASE("a number's text as typed is kept, in one plain form", "[answers]") {
   JsonNumberTexts texts;
   const nlohmann::json document = parse_json_text(
       R"({"answers": {"gouraud.I_A": 4.250, "flat": 4, "phong.Nhat_P": [-0.140, 0.24E0, 1e-0]}})", "a.json", &texts);
-  CHECK(texts.at("/answers/gouraud.I_A") == "4.250");
+  REQUIRE(texts.find(document["answers"]["gouraud.I_A"]));
+  CHECK(*texts.find(document["answers"]["gouraud.I_A"]) == "4.250");
+  REQUIRE(texts.find(document["answers"]["phong.Nhat_P"], 1));
+  CHECK(*texts.find(document["answers"]["phong.Nhat_P"], 1) == "0.24E0");
+  CHECK_FALSE(texts.find(document["answers"]["flat"]));  // a whole number: its value reads back as written
+  // An array in an array can move as the outer one grows: its numbers keep no text.
+  JsonNumberTexts nested;
+  const nlohmann::json deep = parse_json_text(R"([[1.50, 2.50], [3.50]])", "n.json", &nested);
+  CHECK_FALSE(nested.find(deep[0], 0));
   const Submission s = parse_submission(document, "a.json", key, "P", &texts);
   const auto* i_a = typed_of(s.typed, "gouraud.I_A");
   REQUIRE(i_a);

@@ -44,12 +44,9 @@ Value answer_value(ValueKind kind, const nlohmann::json& value, const JsonReader
 
 // The text of a JSON number as typed: a fraction's or exponent's from the parser's texts,
 // else (a whole number, which reads back as written) its value's.
-std::string json_number_text(const nlohmann::json& value, const JsonNumberTexts* texts, const std::string& pointer) {
-  if (value.is_number_float()) {
-    if (!texts) return "";
-    const auto it = texts->find(pointer);
-    return it != texts->end() ? typed_text(it->second) : "";
-  }
+// `kept` is the parser's text for it, when it kept one.
+std::string json_number_text(const nlohmann::json& value, const std::string* kept) {
+  if (value.is_number_float()) return kept ? typed_text(*kept) : "";
   return value.is_number_unsigned() ? std::to_string(value.get<uint64_t>()) : std::to_string(value.get<int64_t>());
 }
 
@@ -128,12 +125,11 @@ Submission parse_submission(const nlohmann::json& document, const std::string& f
     known.emplace_back(index, answer_value(d.value(*step).kind, value, answers, key));
     // As typed: each number's text, when every one was kept.
     std::vector<std::string> typed;
-    const std::string pointer = "/answers/" + pointer_token(key);
     if (value.is_number()) {
-      typed.push_back(json_number_text(value, texts, pointer));
+      typed.push_back(json_number_text(value, texts ? texts->find(value) : nullptr));
     } else {
       for (size_t i = 0; i < value.size(); ++i)
-        typed.push_back(json_number_text(value[i], texts, pointer + "/" + std::to_string(i)));
+        typed.push_back(json_number_text(value[i], texts ? texts->find(value, i) : nullptr));
     }
     if (std::none_of(typed.begin(), typed.end(), [](const std::string& t) { return t.empty(); }))
       s.typed.emplace_back(d.name(*step), std::move(typed));

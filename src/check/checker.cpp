@@ -356,7 +356,7 @@ std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivatio
     if (own) at[*own] = &a.value, spread[*own] = &a.spread;
   }
   auto n =
-      rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()), &spread);
+      rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()), std::move(spread));
   if (!n) return std::nullopt;
   Side s;
   s.d = &shape;
@@ -395,12 +395,10 @@ Marker::Side Marker::side(const Bound& bound, const Derivation* shape, const std
   Side s;
   s.d = solved.get();
   s.n = numbers_of(*solved);
+  if (!bound.empty()) s.n.spread.assign(solved->quantities().size(), nullptr);
   for (const Answer& a : bound) {  // what each answer stands for, by the solved derivation's QuantityId
-    if (const auto own = solved->find(key_.quantity(a.q).name)) s.n.spread.emplace_back(*own, a.spread);
+    if (const auto own = solved->find(key_.quantity(a.q).name)) s.n.spread[*own] = &a.spread;
   }
-  std::sort(
-      s.n.spread.begin(), s.n.spread.end(),
-      [](const std::pair<QuantityId, Value>& x, const std::pair<QuantityId, Value>& y) { return x.first < y.first; });
   s.natural = own_natural.get();
   if (!bound.empty() && resolved_.size() < kResolvedKept) {  // kept for the students after
     Resolved r{options.mistake,       options.also,      options.carry,

@@ -23,16 +23,13 @@ Numbers numbers_of(const Derivation& d) {
 
 IntervalValue Numbers::typed(QuantityId q) const {
   IntervalValue v = to_interval(carried[q]);
-  if (!bound[q] || spread.empty()) return v;
-  const auto at = std::lower_bound(spread.begin(), spread.end(), q,
-                                   [](const std::pair<QuantityId, Value>& s, QuantityId id) { return s.first < id; });
-  if (at == spread.end() || at->first != q) return v;
-  for (int i = 0; i < v.size(); ++i) v[i] = widen(v[i], at->second[i]);
+  if (!bound[q] || spread.empty() || !spread[q]) return v;
+  for (int i = 0; i < v.size(); ++i) v[i] = widen(v[i], (*spread[q])[i]);
   return v;
 }
 
 std::optional<Numbers> rework(const Derivation& shape, const std::vector<const Value*>& bound, Carry carry,
-                              int decimals, const std::vector<const Value*>* spread) {
+                              int decimals, std::vector<const Value*> spread) {
   const size_t count = shape.quantities().size();
   Numbers n;
   n.value.resize(count);
@@ -61,7 +58,6 @@ std::optional<Numbers> rework(const Derivation& shape, const std::vector<const V
     if (bound[q]) {
       n.carried[q] = *bound[q];
       n.bound[q] = 1;
-      if (spread && (*spread)[q]) n.spread.emplace_back(q, *(*spread)[q]);
     } else {
       n.carried[q] = v;
       if (carry == Carry::Displayed) {
@@ -72,6 +68,7 @@ std::optional<Numbers> rework(const Derivation& shape, const std::vector<const V
   for (; next < choices.size(); ++next) {
     if (!holds(choices[next], n.carried)) return std::nullopt;
   }
+  n.spread = std::move(spread);
   return n;
 }
 

@@ -15,10 +15,11 @@ namespace shadestep {
 struct Numbers {
   std::vector<Value> value, carried;
   std::vector<char> bound;
-  // For each bound quantity, in QuantityId order, what the student's number stands for: half
-  // a unit of the last place written, per component (0.005 for 2.46, which stands for every
-  // number in [2.455, 2.465]). Empty for a derivation on no one's numbers.
-  std::vector<std::pair<QuantityId, Value>> spread;
+  // By QuantityId, what a bound quantity's number stands for: half a unit of the last place
+  // written, per component (0.005 for 2.46, which stands for every number in [2.455, 2.465]);
+  // null where none. It points into the student's answers, which outlive it. Empty for a
+  // derivation on no one's numbers.
+  std::vector<const Value*> spread;
   // Quantity q's number as an interval: a bound one as what it stands for, any other itself.
   IntervalValue typed(QuantityId q) const;
 };
@@ -31,8 +32,8 @@ Numbers numbers_of(const Derivation& d);
 // (rounded to `decimals` under displayed): each step's tree evaluated in order, as the
 // builder does. Nothing when one of the shape's choices (Choice) would go the other way on
 // those numbers, or a value is not finite: then only the solver can say what follows.
-// spread[q], where given, is what bound[q] stands for (Numbers::spread).
+// spread[q], where given, is what bound[q] stands for: Numbers::spread, moved in.
 std::optional<Numbers> rework(const Derivation& shape, const std::vector<const Value*>& bound, Carry carry,
-                              int decimals, const std::vector<const Value*>* spread = nullptr);
+                              int decimals, std::vector<const Value*> spread = {});
 
 }  // namespace shadestep

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -57,6 +59,30 @@ struct DuplicateKey {
 // object (otherwise the last one silently wins) and nesting deeper than kMaxJsonDepth (the
 // parser itself is not recursive, but no later walk may be driven into deep recursion by a
 // hostile file), as it goes: with no callback per event and no set of keys per object.
+}  // namespace
+
+// What DomBuilder adds to a JsonNumberTexts, and its sorting at the end.
+class JsonTextsBuilder {
+ public:
+  static constexpr size_t kMember = JsonNumberTexts::kMember;
+  static void add(JsonNumberTexts& t, const json* at, size_t index, const std::string& text) {
+    if (at) t.entries_.push_back({at, index, text});
+  }
+  static void sort(JsonNumberTexts& t) {
+    std::sort(t.entries_.begin(), t.entries_.end(),
+              [](const auto& a, const auto& b) { return std::tie(a.at, a.index) < std::tie(b.at, b.index); });
+  }
+};
+
+const std::string* JsonNumberTexts::find(const json* at, size_t index) const {
+  const auto it = std::lower_bound(entries_.begin(), entries_.end(), std::tie(at, index), [](const Entry& e, const auto& k) {
+    return std::tie(e.at, e.index) < k;
+  });
+  return it != entries_.end() && it->at == at && it->index == index ? &it->text : nullptr;
+}
+
+namespace {
+
 class DomBuilder {
  public:
   DomBuilder(json& root, JsonNumberTexts* number_texts) : root_(root), number_texts_(number_texts) {}
@@ -66,8 +92,14 @@ class DomBuilder {
   bool number_integer(json::number_integer_t v) { return put(v); }
   bool number_unsigned(json::number_unsigned_t v) { return put(v); }
   bool number_float(json::number_float_t v, const json::string_t& text) {
-    place(v);
-    if (number_texts_) number_texts_->emplace(pointer(), text);
+    json* at = place(v);
+    if (number_texts_) {
+      const Open* o = open_.empty() ? nullptr : &open_.back();
+      if (o && o->value->is_array())
+        JsonTextsBuilder::add(*number_texts_, o->movable ? nullptr : o->value, o->value->size() - 1, text);
+      else if (o)
+        JsonTextsBuilder::add(*number_texts_, at, JsonTextsBuilder::kMember, text);
+    }
     return true;
   }
   bool string(json::string_t& v) { return put(std::move(v)); }
@@ -99,6 +131,7 @@ class DomBuilder {
     json* value;
     const std::string* key = nullptr;
     json* member = nullptr;
+    bool movable = false;  // an element of an array, whose address changes as the array grows
   };
 
   // Puts v where the next value goes (the root, the end of the open array, or the open
@@ -119,7 +152,9 @@ class DomBuilder {
   }
   bool open(json&& container) {
     if (open_.size() >= static_cast<size_t>(kMaxJsonDepth)) throw TooDeep{};
-    open_.push_back({place(std::move(container))});
+    const bool movable = !open_.empty() && open_.back().value->is_array();
+    json* at = place(std::move(container));
+    open_.push_back({at, nullptr, nullptr, movable});
     return true;
   }
   bool close() {
@@ -151,6 +186,7 @@ json parse_json_text(const std::string& text, const std::string& file, JsonNumbe
     json document;
     DomBuilder builder(document, number_texts);
     json::sax_parse(text, &builder);
+    if (number_texts) JsonTextsBuilder::sort(*number_texts);
     return document;
   } catch (const DuplicateKey& d) {
     throw InputError(file, d.pointer, fmt::format("the key {} is given twice", quote(d.key)));

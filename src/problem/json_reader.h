@@ -17,8 +17,27 @@ namespace shadestep {
 using nlohmann::json;
 
 // The texts of a JSON document's numbers with a fraction or an exponent, as written
-// (nlohmann::json keeps their values only), by JSON pointer: "/answers/gouraud.I_A" → "4.470".
-using JsonNumberTexts = std::map<std::string, std::string>;
+// (nlohmann::json keeps their values only): "4.470" for the number at "/answers/gouraud.I_A".
+// Each is found by where it lies in the parsed document: an object's member by its value's
+// address, an array's element by the array's and its index (an array nested in an array,
+// which can move as its own array grows, keeps none). Kept as they are read, and sorted once.
+class JsonNumberTexts {
+ public:
+  // The text of `value`, the member of an object; of element `index` of the array `value`.
+  const std::string* find(const json& value) const { return find(&value, kMember); }
+  const std::string* find(const json& array, size_t index) const { return find(&array, index); }
+
+ private:
+  friend class JsonTextsBuilder;
+  static constexpr size_t kMember = static_cast<size_t>(-1);
+  const std::string* find(const json* at, size_t index) const;
+  struct Entry {
+    const json* at;
+    size_t index;
+    std::string text;
+  };
+  std::vector<Entry> entries_;  // sorted by (at, index) once the document is read
+};
 
 // Parses text as JSON. Syntax errors, an empty document and nesting deeper than
 // kMaxJsonDepth become an InputError naming `file` with the line and column. With
