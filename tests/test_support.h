@@ -1,6 +1,7 @@
 // Helpers shared by the unit tests: a small valid problem to vary, and running the CLI.
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +81,16 @@ inline std::string read(const std::string& path) {
 }
 
 inline Problem load(const std::string& problem) { return load_problem(source_path("problems/" + problem)); }
+
+// Every problem in problems/ (not problems/drafts/), by path, sorted.
+inline std::vector<std::string> problem_paths() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(source_path("problems"))) {
+    if (e.path().extension() == ".json") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 struct CliResult {
   int status;
