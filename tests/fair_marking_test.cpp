@@ -61,9 +61,10 @@ TEST_CASE("a student who rounds the unit normal as told and works on from it is 
   const Verdict& I = fair_verdict(r, "phong.I_P");
   CHECK(I.credit == 1);
   CHECK(I.used == std::vector<std::string>{"phong.NdotL_P", "phong.RdotV_P"});
-  CHECK(rich_to_plain(I.message) ==
-        "Correct: it follows from your $\\hat{N}_{P} \\cdot \\hat{L} = 0.96$ and $\\hat{R}_{P} \\cdot \\hat{V} = 0.59$, "
-        "all right as you wrote them (worked unrounded, the key gives 4.49).");
+  CHECK(
+      rich_to_plain(I.message) ==
+      "Correct: it follows from your $\\hat{N}_{P} \\cdot \\hat{L} = 0.96$ and $\\hat{R}_{P} \\cdot \\hat{V} = 0.59$, "
+      "all right as you wrote them (worked unrounded, the key gives 4.49).");
   // Handed in alone, 4.37 follows from nothing the student wrote: incorrect.
   CHECK(fair_verdict(fair_mark(m, R"({"answers": {"phong.I_P": 4.37}})"), "phong.I_P").status == Status::Incorrect);
 }
@@ -208,12 +209,11 @@ TEST_CASE("solve, vary and check tell the lecturer where the tolerance cannot te
   CHECK(v.err == lines({"flat.I_P", "gouraud.I_P", "phong.I_P"}));
 }
 
-TEST_CASE("a message states the credit a step earns when it is neither nothing nor all its marks",
-          "[check][issue28]") {
+TEST_CASE("a message states the credit a step earns when it is neither nothing nor all its marks", "[check][issue28]") {
   // Rogers with half credit for follow-through: I_A = 5.00 (the key's 4.2040), then I_Q from
   // it, 0.4 × 5.00 + 0.6 × 4.5509 = 4.7305, written 4.73: half of its 1 mark.
-  const Marker m(fair_problem("rogers-surface.json", {{"follow_through_credit", 0.5},
-                                                       {"required", {"gouraud.I_A", "gouraud.I_Q"}}}));
+  const Marker m(fair_problem("rogers-surface.json",
+                              {{"follow_through_credit", 0.5}, {"required", {"gouraud.I_A", "gouraud.I_Q"}}}));
   const Report r = fair_mark(m, R"({"answers": {"gouraud.I_A": 5.00, "gouraud.I_Q": 4.73}})");
   const Verdict& q = fair_verdict(r, "gouraud.I_Q");
   CHECK(q.status == Status::FollowThrough);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <set>
 
 #include "check/render_check.h"
@@ -355,8 +356,8 @@ std::optional<Marker::Side> Marker::on_shape(const Bound& bound, const Derivatio
     const MaybeQuantity own = from_key ? (*from_key)[a.q] : a.q;
     if (own) at[*own] = &a.value, spread[*own] = &a.spread;
   }
-  auto n =
-      rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()), std::move(spread));
+  auto n = rework(shape, at, options.carry.value_or(shape.carry()), options.decimals.value_or(shape.decimals()),
+                  std::move(spread));
   if (!n) return std::nullopt;
   Side s;
   s.d = &shape;
@@ -793,6 +794,20 @@ std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Work
          channels_off(key_, *v.given, *v.expected, *v.accepted);
 }
 
+// Answer i is marked correct. What it stands for then takes in the key's own value, exact and
+// rounded, as well as every number that rounds to it: a step worked from it follows from
+// whatever the key's would give, so that handing it in never takes credit away.
+void Marker::right_as_written(Marking& m, size_t i) const {
+  Answer& a = m.all[i];
+  m.correct[a.q] = 1;
+  const Value& key = key_.quantity(a.q).value;
+  const int places = rules_.tolerance.mode == Tolerance::Mode::Rounding ? rules_.tolerance.digits : key_.decimals();
+  for (int c = 0; c < a.spread.size(); ++c) {
+    a.spread[c] =
+        std::max({a.spread[c], std::fabs(a.value[c] - key[c]), std::fabs(a.value[c] - round_to(key[c], places))});
+  }
+}
+
 // One step handed in: correct, else follow-through from the student's own earlier numbers,
 // else incorrect, with the mistake that explains it when one does.
 void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
@@ -806,7 +821,7 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
   v.required = required_[q];
   if (within(given, key_ranges_[q])) {
     v.status = Status::Correct;
-    m.correct[q] = 1;
+    right_as_written(m, i);
     if (m.words) {
       v.message = !inner_wider_[q] || within(given, key_plain_ranges_[q])
                       ? "Correct."
@@ -826,34 +841,45 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
   // What follows from the student's own earlier answers: follow-through when one of them was
   // not right, and correct when all were (their rounding of right numbers, carried on). From
   // nothing handed in, nothing follows but the key.
-  const auto follows = from_theirs ? range(*from_theirs, id) : std::nullopt;
-  if (follows && within(given, *follows)) {
-    const QuantityId own = *from_theirs->d().find(id);
-    const std::vector<QuantityId> used = worked_from_ids(from_theirs->d(), from_theirs->main.n, own);
+  struct Follows {
+    const Worked* w;
+    std::vector<QuantityId> used;  // by w's QuantityId
+    bool all_correct;
+  };
+  const auto follows_from = [&](const Worked* w) -> std::optional<Follows> {
+    const auto r = w ? range(*w, id) : std::nullopt;
+    if (!r || !within(given, *r)) return std::nullopt;
+    std::vector<QuantityId> used = worked_from_ids(w->d(), w->main.n, *w->d().find(id));
+    if (used.empty()) return std::nullopt;
     bool all_correct = true;
-    for (QuantityId u : used) all_correct = all_correct && m.correct[*key_.find(from_theirs->d().quantity(u).name)];
-    if (!used.empty()) {
-      v.status = all_correct ? Status::Correct : Status::FollowThrough;
-      if (all_correct) m.correct[q] = 1;
-      if (m.words) {
-        std::vector<std::string> shown;
-        for (QuantityId u : used) {
-          const std::string& name = from_theirs->d().quantity(u).name;
-          v.used.push_back(name);
-          shown.push_back(equals(key_, name, *m.answer[*key_.find(name)]));
-        }
-        v.message = all_correct
-                        ? fmt::format(
-                              "Correct: it follows from your {}, {} right as you wrote {} (worked "
-                              "unrounded, the key gives {}).",
-                              and_list(shown), used.size() == 1 ? "which is" : "all", used.size() == 1 ? "it" : "them",
-                              as_math(key_, *v.expected))
-                        : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                                      as_math(key_, *v.expected), and_list(shown), used.size() == 1 ? "gives" : "give",
-                                      equals(key_, id, from_theirs->value(own)));
+    for (QuantityId u : used) all_correct = all_correct && m.correct[*key_.find(w->d().quantity(u).name)];
+    return Follows{w, std::move(used), all_correct};
+  };
+  std::optional<Follows> found = follows_from(from_theirs);
+  if (found) {
+    const Worked& w = *found->w;
+    const QuantityId own = *w.d().find(id);
+    const std::vector<QuantityId>& used = found->used;
+    const bool all_correct = found->all_correct;
+    v.status = all_correct ? Status::Correct : Status::FollowThrough;
+    if (all_correct) right_as_written(m, i);
+    if (m.words) {
+      std::vector<std::string> shown;
+      for (QuantityId u : used) {
+        const std::string& name = w.d().quantity(u).name;
+        v.used.push_back(name);
+        shown.push_back(equals(key_, name, *m.answer[*key_.find(name)]));
       }
-      return;
+      v.message = all_correct ? fmt::format(
+                                    "Correct: it follows from your {}, {} right as you wrote {} (worked "
+                                    "unrounded, the key gives {}).",
+                                    and_list(shown), used.size() == 1 ? "which is" : "all",
+                                    used.size() == 1 ? "it" : "them", as_math(key_, *v.expected))
+                              : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
+                                            as_math(key_, *v.expected), and_list(shown),
+                                            used.size() == 1 ? "gives" : "give", equals(key_, id, w.value(own)));
     }
+    return;
   }
   v.status = Status::Incorrect;
   const Worked* named = name_mistake(m, q, id, given);

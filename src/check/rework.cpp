@@ -21,13 +21,6 @@ Numbers numbers_of(const Derivation& d) {
   return n;
 }
 
-IntervalValue Numbers::typed(QuantityId q) const {
-  IntervalValue v = to_interval(carried[q]);
-  if (!bound[q] || spread.empty() || !spread[q]) return v;
-  for (int i = 0; i < v.size(); ++i) v[i] = widen(v[i], (*spread[q])[i]);
-  return v;
-}
-
 std::optional<Numbers> rework(const Derivation& shape, const std::vector<const Value*>& bound, Carry carry,
                               int decimals, std::vector<const Value*> spread) {
   const size_t count = shape.quantities().size();

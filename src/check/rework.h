@@ -20,8 +20,6 @@ struct Numbers {
   // null where none. It points into the student's answers, which outlive it. Empty for a
   // derivation on no one's numbers.
   std::vector<const Value*> spread;
-  // Quantity q's number as an interval: a bound one as what it stands for, any other itself.
-  IntervalValue typed(QuantityId q) const;
 };
 
 // A derivation's own numbers.

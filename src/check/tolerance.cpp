@@ -129,6 +129,37 @@ Ranges accepted_ranges(const Derivation& d, const Tolerance& t, const Ranges* na
   return ranges;
 }
 
+namespace {
+
+// How far what a formula gives can move as the student's numbers it reads move within what
+// they stand for (Numbers::spread), per component of its value: each number moved on its
+// own, the effects added (exact to first order, as the spreads are half a unit of a place).
+// Not the formula over the intervals themselves, which takes a number the formula reads
+// twice at both ends at once: (1 − t) I_Q + t I_R with t = 0.75 ± 0.005 moves by 0.01, where
+// intervals would give ± 0.105.
+Value spread_reach(const Derivation& d, const Numbers& n, ExprId formula, const Value& value) {
+  Value out = value;
+  for (int c = 0; c < out.size(); ++c) out[c] = 0;
+  if (n.spread.empty()) return out;
+  for (const QuantityId r : references(d.pool(), formula)) {
+    if (!n.bound[r] || !n.spread[r]) continue;
+    const Value& h = *n.spread[r];
+    for (int i = 0; i < h.size(); ++i) {
+      if (h[i] == 0) continue;
+      Value moved[2] = {n.carried[r], n.carried[r]};
+      moved[0][i] -= h[i], moved[1][i] += h[i];
+      Value ends[2];
+      for (int e = 0; e < 2; ++e) {
+        ends[e] = evaluate<double>(d.pool(), formula, [&](QuantityId x) { return x == r ? moved[e] : n.carried[x]; });
+      }
+      for (int c = 0; c < out.size() && c < ends[0].size(); ++c) out[c] += 0.5 * std::fabs(ends[1][c] - ends[0][c]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q, const Tolerance& t,
                              const IntervalValue* natural, bool keep_values, bool inner) {
   const Step* s = d.step_of(q);
@@ -138,15 +169,15 @@ IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q
   // What the step's value can be: the key's under the fixed tolerances, and under
   // rounding:K the formula over what the student may have written for its inputs.
   IntervalValue reach = to_interval(value);
-  // A student's own answer stands for every number that rounds to it (Numbers::typed).
-  const auto typed = [&n](QuantityId r) { return n.typed(r); };
+  // A student's own answer stands for every number that rounds to it (Numbers::spread): its
+  // own number here, and how far that moves the result added at the end.
+  const auto exact = [&n](QuantityId r) { return to_interval(n.carried[r]); };
   if (t.mode == Tolerance::Mode::Rounding) {
     // Each earlier step a formula reads is taken as the student may have written it:
-    // exactly, or rounded to K places; given data exactly, and the student's own answers as
-    // what they stand for.
+    // exactly, or rounded to K places; given data and the student's own answers exactly.
     const auto as_written = [&d, &n, K](QuantityId r) {
-      if (n.bound[r]) return n.typed(r);
       const Value& carried = n.carried[r];
+      if (n.bound[r]) return to_interval(carried);
       IntervalValue v = to_interval(carried);
       if (d.quantity(r).given) return v;
       for (int i = 0; i < v.size(); ++i) v[i] = hull(v[i], Interval(round_to(carried[i], K)));
@@ -165,16 +196,14 @@ IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q
           v[i] = hull(v[i], Interval(round_to(v[i].lo, K), round_to(v[i].hi, K)));
         }
       };
-      join(reach, evaluate<Interval>(d.pool(), s->formula, typed, term_written));
+      join(reach, evaluate<Interval>(d.pool(), s->formula, exact, term_written));
     }
     reach.kind = value.kind;
     for (int i = 0; i < reach.size(); ++i) reach[i] = hull(reach[i], Interval(value[i]));
-  } else if (!n.spread.empty()) {
-    // Under the fixed tolerances too, what follows from a student's numbers is what follows
-    // from everything they stand for.
-    reach = evaluate<Interval>(d.pool(), s->formula, typed);
-    reach.kind = value.kind;
-    for (int i = 0; i < reach.size(); ++i) reach[i] = hull(reach[i], Interval(value[i]));
+  }
+  if (!n.spread.empty()) {  // under every tolerance, what follows from all a student's numbers stand for
+    const Value by = spread_reach(d, n, s->formula, value);
+    for (int i = 0; i < reach.size(); ++i) reach[i] = widen(reach[i], by[i]);
   }
   // Cut to what the problem allows (a cosine above 1 is nobody's honest rounding), then
   // widened by how the student writes the value down.

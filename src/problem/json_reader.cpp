@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <tuple>
 
 #include "problem/error.h"
 #include "problem/suggest.h"
@@ -75,9 +75,8 @@ class JsonTextsBuilder {
 };
 
 const std::string* JsonNumberTexts::find(const json* at, size_t index) const {
-  const auto it = std::lower_bound(entries_.begin(), entries_.end(), std::tie(at, index), [](const Entry& e, const auto& k) {
-    return std::tie(e.at, e.index) < k;
-  });
+  const auto it = std::lower_bound(entries_.begin(), entries_.end(), std::tie(at, index),
+                                   [](const Entry& e, const auto& k) { return std::tie(e.at, e.index) < k; });
   return it != entries_.end() && it->at == at && it->index == index ? &it->text : nullptr;
 }
 
