@@ -222,3 +222,29 @@ TEST_CASE("a message states the credit a step earns when it is neither nothing n
         "Not the key's 4.41, but it follows correctly from your $I_{A} = 5.00$, which gives $I_{Q} = 4.73$. "
         "This step earns 0.5 of its 1 mark.");
 }
+
+TEST_CASE("a repeated mistake says it is not penalised again only when it is not", "[check][issue28]") {
+  // Rogers' Gouraud with the ambient term I_a k_a = 0.15 left out at every vertex: I_A =
+  // 4.2040 − 0.15 = 4.0540, written 4.05; I_B = 4.5509 − 0.15 = 4.4009, written 4.40. Under
+  // repeated_mistake "once" I_A loses its mark and I_B repeats it: with full credit for
+  // follow-through it is not penalised again; with half, it earns half its mark and says so.
+  const std::string answers = R"({"answers": {"gouraud.I_A": 4.05, "gouraud.I_B": 4.40}})";
+  const nlohmann::json required = {"gouraud.I_A", "gouraud.I_B"};
+  const Marker full(fair_problem("rogers-surface.json", {{"required", required}}));
+  const Report r = fair_mark(full, answers);
+  CHECK(fair_verdict(r, "gouraud.I_A").mistake == Mistake::MissingAmbient);
+  CHECK(fair_verdict(r, "gouraud.I_B").status == Status::FollowThrough);
+  CHECK(rich_to_plain(fair_verdict(r, "gouraud.I_B").message)
+            .rfind("The same mistake as at $I_{A}$, which lost its marks there; it is not penalised again. ", 0) == 0);
+  const Marker half(fair_problem("rogers-surface.json", {{"required", required}, {"follow_through_credit", 0.5}}));
+  const Report h = fair_mark(half, answers);
+  const std::string message = rich_to_plain(fair_verdict(h, "gouraud.I_B").message);
+  INFO(message);
+  CHECK(message.rfind(
+            "The same mistake as at $I_{A}$, which lost its marks there; here it earns follow-through credit. ", 0) ==
+        0);
+  CHECK(message.find("not penalised again") == std::string::npos);
+  CHECK(message.size() > 34);
+  CHECK(message.substr(message.size() - 34) == "This step earns 0.5 of its 1 mark.");
+  CHECK(h.score == 0.5);
+}
