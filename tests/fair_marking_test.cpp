@@ -248,3 +248,24 @@ TEST_CASE("a repeated mistake says it is not penalised again only when it is not
   CHECK(message.substr(message.size() - 34) == "This step earns 0.5 of its 1 mark.");
   CHECK(h.score == 0.5);
 }
+
+TEST_CASE("no accepted range of the key is unbounded where rounding can take a span to 0", "[check][issue28]") {
+  // A sliver on the screen: A = (3, 0), B = (3.5, 0), C = (4, 10). The scan line y = 6 meets
+  // CA at x_Q = 3 + 0.6 × 1 = 3.6 and CB at x_R = 3.5 + 0.6 × 0.5 = 3.8, and P = (3.7, 6) is
+  // halfway: t = 0.1/0.2 = 0.5. At rounding:0 both ends round to 4, so x_R − x_Q may be 0 and
+  // t anything: it is accepted as the key works it, and 999 is not.
+  nlohmann::json j = nlohmann::json::parse(R"({
+    "title": "A sliver",
+    "vertices": [{"name": "A", "intensity": 5}, {"name": "B", "intensity": 9}, {"name": "C", "intensity": 14}],
+    "techniques": ["gouraud"],
+    "point": {"name": "P", "screen": {"A": [3, 0], "B": [3.5, 0], "C": [4, 10], "P": [3.7, 6]}},
+    "checking": {"tolerance": "rounding:0"}})");
+  const Marker m(parse(j));
+  REQUIRE(m.key().find("screen.t_P"));
+  const Interval t = m.accepted("screen.t_P")[0];
+  CHECK(std::isfinite(t.lo));
+  CHECK(std::isfinite(t.hi));
+  CHECK(t.contains(0.5));
+  CHECK_FALSE(t.contains(999));
+  CHECK(fair_verdict(fair_mark(m, R"({"answers": {"screen.t_P": 999}})"), "screen.t_P").status == Status::Incorrect);
+}

@@ -277,17 +277,28 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
     }
   }
   // A required step where a mistake cannot be told from the right answer, and at how many
-  // places it could be: worked at finer roundings only for the steps that need it.
-  const Worked* key_worked = nullptr;
-  std::optional<Worked> own_key;
+  // places it could be: worked at finer roundings only for the steps that need it, each
+  // derivation at each rounding once (a mesh's many required steps share them).
+  std::map<std::pair<int, Mistake>, std::optional<Worked>> finer_work;
+  const auto finer_at = [&](int places, Mistake m) -> const Worked* {
+    auto it = finer_work.find({places, m});
+    if (it == finer_work.end()) {
+      Tolerance finer = rules_.tolerance;
+      finer.digits = places;
+      it = finer_work.emplace(std::pair(places, m), try_work({}, m, Mistake::None, nullptr, finer)).first;
+      if (it->second) {  // a place for each quantity's range, found when first asked for
+        it->second->ranges.assign(it->second->d().quantities().size(), IntervalValue{});
+        it->second->known.assign(it->second->ranges.size(), 0);
+      }
+    }
+    return it->second ? &*it->second : nullptr;
+  };
   for (const QuantityId q : required_ids_) {
     Indistinct in{key_.quantity(q).name, {}, std::nullopt};
     for (const Mistaken& mk : mistaken_) {
       if (!mk.affected[q]) continue;
-      if (!key_worked)
-        own_key = try_work({}, Mistake::None, Mistake::None, nullptr, rules_.tolerance), key_worked = &*own_key;
       if (!same_value(mk.worked.value(*mk.from_key[q]), key_.quantity(q).value) &&
-          !tells_apart(*key_worked, mk.worked, q)) {
+          !tells_apart(key_ranges_[q], mk.worked, q)) {
         in.mistakes.push_back(mk.mistake);
       }
     }
@@ -295,13 +306,11 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
     const bool places =
         rules_.tolerance.mode == Tolerance::Mode::Rounding || rules_.tolerance.mode == Tolerance::Mode::Decimals;
     for (int k = rules_.tolerance.digits + 1; places && k <= 10 && !in.decimals; ++k) {
-      Tolerance finer = rules_.tolerance;
-      finer.digits = k;
-      const auto key_at = try_work({}, Mistake::None, Mistake::None, nullptr, finer);
-      bool all = key_at.has_value();
+      const Worked* key_at = finer_at(k, Mistake::None);
+      bool all = key_at != nullptr;
       for (size_t i = 0; all && i < in.mistakes.size(); ++i) {
-        const auto mk_at = try_work({}, in.mistakes[i], Mistake::None, nullptr, finer);
-        all = mk_at && tells_apart(*key_at, *mk_at, q);
+        const Worked* mk_at = finer_at(k, in.mistakes[i]);
+        all = mk_at && tells_apart(*range(*key_at, key_.quantity(q).name), *mk_at, q);
       }
       if (all) in.decimals = k;
     }
@@ -309,13 +318,12 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
   }
 }
 
-bool Marker::tells_apart(const Worked& key, const Worked& mistaken, QuantityId q) const {
+bool Marker::tells_apart(const IntervalValue& accepted, const Worked& mistaken, QuantityId q) const {
   const std::string& id = key_.quantity(q).name;
   const auto own = mistaken.d().find(id);
-  const auto named = range(mistaken, id), accepted = range(key, id);
-  if (!own || !named || !accepted) return true;
-  const Value& right = key.value(q);
-  return !within(right, *named) && !within(mistaken.value(*own), *accepted);
+  const auto named = range(mistaken, id);
+  if (!own || !named) return true;
+  return !within(key_.quantity(q).value, *named) && !within(mistaken.value(*own), accepted);
 }
 
 void warn_indistinct(const Marker& marker, const std::string& file, std::ostream& out, std::set<std::string>* said) {
@@ -783,7 +791,9 @@ std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Work
                        math(key_.quantity(*key_.find(v.repeats)).symbol),
                        same_technique ? "" : std::string(" of ") + technique_name(there.technique),
                        rules_.follow_through_credit >= 1 ? "it is not penalised again"
-                                                         : "here it earns follow-through credit") +
+                       : rules_.follow_through_credit > 0
+                           ? "here it earns follow-through credit"
+                           : "follow-through earns no marks, so it loses its marks here too") +
            message;
   }
   const auto own = from_theirs ? from_theirs->d().find(id) : std::nullopt;

@@ -308,9 +308,9 @@ class Marker {
   Ranges key_ranges_;
   std::vector<IllConditioned> ill_conditioned_;
   std::vector<Indistinct> indistinct_;
-  // Whether the tolerance t tells mistake mk (made on the key's numbers, at t) from the key at
-  // step q: each value outside the other's range.
-  bool tells_apart(const Worked& key, const Worked& mistaken, QuantityId q) const;
+  // Whether a tolerance tells a mistake (made on the key's numbers, at that tolerance) from the
+  // key at step q, whose range there is `accepted`: each value outside the other's range.
+  bool tells_apart(const IntervalValue& accepted, const Worked& mistaken, QuantityId q) const;
   Ranges key_plain_ranges_;        // key_ranges_ without rounding inside a formula
   std::vector<char> inner_wider_;  // by QuantityId: whether key_ranges_ is wider than key_plain_ranges_
   // The entries of the key's scan-line table that are no step of the derivation (the pixels

@@ -207,7 +207,16 @@ IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q
   }
   // Cut to what the problem allows (a cosine above 1 is nobody's honest rounding), then
   // widened by how the student writes the value down.
-  if (natural) reach = intersect(reach, *natural);
+  if (natural) {
+    reach = intersect(reach, *natural);
+    // Where a cut was asked for, nothing is unbounded: a step divided by a difference of data
+    // that rounding can take to 0 (a screen span shorter than a unit of the last place) is
+    // accepted as the key works and carries it.
+    for (int i = 0; i < reach.size(); ++i) {
+      if (!std::isfinite(reach[i].lo) || !std::isfinite(reach[i].hi))
+        reach[i] = hull(Interval(value[i]), Interval(n.carried[q][i]));
+    }
+  }
   for (int i = 0; keep_values && i < reach.size(); ++i) {
     const Interval v = hull(Interval(value[i]), Interval(n.carried[q][i]));  // as it is worked, and as carried on
     reach[i] = reach[i].lo <= reach[i].hi ? hull(reach[i], v) : v;

@@ -55,6 +55,12 @@ int run_vary(const VaryArgs& a, std::ostream& out, std::ostream& err) {
   }
   const std::vector<Variant> variants = make_variants(t, students, a.seed);
 
+  // Each variant as check will mark it: the steps its tolerance cannot tell from a mistake.
+  std::set<std::string> warned;
+  for (const auto& v : variants) {
+    warn_indistinct(Marker(parse_problem(nlohmann::json::parse(v.text), a.template_path)), a.template_path, err,
+                    &warned);
+  }
   const std::string stem = fs::path(t.name).stem().string();
   std::error_code ec;
   fs::create_directories(a.out_dir, ec);
@@ -70,12 +76,6 @@ int run_vary(const VaryArgs& a, std::ostream& out, std::ostream& err) {
   } catch (const InputError&) {
     for (const auto& w : written) fs::remove(w, ec);
     throw;
-  }
-  // Each variant as check will mark it: the steps its tolerance cannot tell from a mistake.
-  std::set<std::string> warned;
-  for (const auto& v : variants) {
-    warn_indistinct(Marker(parse_problem(nlohmann::json::parse(v.text), a.template_path)), a.template_path, err,
-                    &warned);
   }
   out << fmt::format("{} variants of {} in {}\n", variants.size(), escape_controls(t.name), escape_controls(a.out_dir));
   return kExitOk;
