@@ -277,22 +277,9 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
     }
   }
   // A required step where a mistake cannot be told from the right answer, and at how many
-  // places it could be: worked at finer roundings only for the steps that need it, each
-  // derivation at each rounding once (a mesh's many required steps share them).
-  std::map<std::pair<int, Mistake>, std::optional<Worked>> finer_work;
-  const auto finer_at = [&](int places, Mistake m) -> const Worked* {
-    auto it = finer_work.find({places, m});
-    if (it == finer_work.end()) {
-      Tolerance finer = rules_.tolerance;
-      finer.digits = places;
-      it = finer_work.emplace(std::pair(places, m), try_work({}, m, Mistake::None, nullptr, finer)).first;
-      if (it->second) {  // a place for each quantity's range, found when first asked for
-        it->second->ranges.assign(it->second->d().quantities().size(), IntervalValue{});
-        it->second->known.assign(it->second->ranges.size(), 0);
-      }
-    }
-    return it->second ? &*it->second : nullptr;
-  };
+  // places it could be: found a rounding at a time, each derivation at each rounding worked
+  // once for every step that still needs it (a mesh's many steps share them) and let go
+  // before the next.
   for (const QuantityId q : required_ids_) {
     Indistinct in{key_.quantity(q).name, {}, std::nullopt};
     for (const Mistaken& mk : mistaken_) {
@@ -302,19 +289,33 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
         in.mistakes.push_back(mk.mistake);
       }
     }
-    if (in.mistakes.empty()) continue;
-    const bool places =
-        rules_.tolerance.mode == Tolerance::Mode::Rounding || rules_.tolerance.mode == Tolerance::Mode::Decimals;
-    for (int k = rules_.tolerance.digits + 1; places && k <= 10 && !in.decimals; ++k) {
-      const Worked* key_at = finer_at(k, Mistake::None);
+    if (!in.mistakes.empty()) indistinct_.push_back(std::move(in));
+  }
+  const bool places =
+      rules_.tolerance.mode == Tolerance::Mode::Rounding || rules_.tolerance.mode == Tolerance::Mode::Decimals;
+  for (int k = rules_.tolerance.digits + 1; places && k <= 10; ++k) {
+    Tolerance finer = rules_.tolerance;
+    finer.digits = k;
+    std::map<Mistake, std::optional<Worked>> at;  // this rounding's derivations, worked when first needed
+    const auto worked_at = [&](Mistake m) -> const Worked* {
+      auto it = at.find(m);
+      if (it == at.end()) it = at.emplace(m, try_work({}, m, Mistake::None, nullptr, finer)).first;
+      return it->second ? &*it->second : nullptr;
+    };
+    bool open = false;
+    for (Indistinct& in : indistinct_) {
+      if (in.decimals) continue;
+      open = true;
+      const QuantityId q = *key_.find(in.id);
+      const Worked* key_at = worked_at(Mistake::None);
       bool all = key_at != nullptr;
       for (size_t i = 0; all && i < in.mistakes.size(); ++i) {
-        const Worked* mk_at = finer_at(k, in.mistakes[i]);
-        all = mk_at && tells_apart(*range(*key_at, key_.quantity(q).name), *mk_at, q);
+        const Worked* mk_at = worked_at(in.mistakes[i]);
+        all = mk_at && tells_apart(range_of(*key_at, q), *mk_at, q);
       }
       if (all) in.decimals = k;
     }
-    indistinct_.push_back(std::move(in));
+    if (!open) break;
   }
 }
 
