@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <set>
 
 #include "check/render_check.h"
@@ -37,7 +36,7 @@ std::string equals(const Derivation& d, const std::string& id, const Value& v) {
 
 // The student's answers a step of d was worked from: the bound steps (by n) its formula
 // reaches without passing through another bound step, in derivation order.
-std::vector<QuantityId> worked_from_ids(const Derivation& d, const Numbers& n, QuantityId id) {
+std::vector<QuantityId> worked_from(const Derivation& d, const Numbers& n, QuantityId id) {
   std::vector<QuantityId> found, todo = references(d.pool(), d.step_of(id)->formula);
   std::set<QuantityId> seen;
   while (!todo.empty()) {
@@ -53,12 +52,6 @@ std::vector<QuantityId> worked_from_ids(const Derivation& d, const Numbers& n, Q
   }
   std::sort(found.begin(), found.end());  // quantities are numbered in derivation order
   return found;
-}
-
-std::vector<std::string> worked_from(const Derivation& d, const Numbers& n, QuantityId id) {
-  std::vector<std::string> out;
-  for (QuantityId q : worked_from_ids(d, n, id)) out.push_back(d.quantity(q).name);
-  return out;
 }
 
 // Whether every quantity formula e reads is one for which pick holds.
@@ -860,7 +853,7 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
   const auto follows_from = [&](const Worked* w) -> std::optional<Follows> {
     const auto r = w ? range(*w, id) : std::nullopt;
     if (!r || !within(given, *r)) return std::nullopt;
-    std::vector<QuantityId> used = worked_from_ids(w->d(), w->main.n, *w->d().find(id));
+    std::vector<QuantityId> used = worked_from(w->d(), w->main.n, *w->d().find(id));
     if (used.empty()) return std::nullopt;
     bool all_correct = true;
     for (QuantityId u : used) all_correct = all_correct && m.correct[*key_.find(w->d().quantity(u).name)];
