@@ -19,8 +19,8 @@ namespace shadestep {
 // and the weights its interpolations follow (the linear ones for a point placed by coordinates).
 struct ShadedPoint {
   const SamplePoint* point = nullptr;
-  size_t index = 0;       // its place among the points
-  MaybeQuantity u, w, t;  // AQ/AB, BR/BC, QP/QR: given, or found from where P is (placement.h)
+  size_t index = 0;             // its place among the points
+  MaybeQuantity u{}, w{}, t{};  // AQ/AB, BR/BC, QP/QR: given, or found from where P is (placement.h)
   // P = αA + βB + γC (barycentric or centroid): the weights, given, in the order of
   // point->triangle; the techniques interpolate in one step with them, and u, w, t are none.
   std::array<MaybeQuantity, 3> weight{};
@@ -37,10 +37,10 @@ struct Givens {
   std::vector<MaybeQuantity> Lhat;            // per light: the unit vector towards it (none for a point light)
   std::vector<QuantityId> Il;                 // per light: its intensity
   std::vector<MaybeQuantity> light_position;  // per light: where a point light is (none for a light at infinity)
-  MaybeQuantity Vhat;                         // the unit vector towards the eye at infinity (with a specular term)
-  MaybeQuantity eye;                          // or the eye's position
+  MaybeQuantity Vhat{};                       // the unit vector towards the eye at infinity (with a specular term)
+  MaybeQuantity eye{};                        // or the eye's position
   QuantityId Ia = 0, ka = 0, kd = 0, ks = 0, n = 0;
-  MaybeQuantity d, K, a0, a1, a2;              // attenuation: by d + K, or by the distance to a point light
+  MaybeQuantity d{}, K{}, a0{}, a1{}, a2{};    // attenuation: by d + K, or by the distance to a point light
   std::map<std::string, QuantityId> position;  // a vertex's position, where the problem needs positions
   std::vector<ShadedPoint> points;             // the points of the polygon, in the order of the problem
   std::map<std::string, QuantityId> normal;    // a face's normal (given or by Newell) or a vertex's given normal

@@ -92,7 +92,7 @@ class ModelSteps {
   struct Direction {
     QuantityId L;
     std::string symbol;
-    MaybeQuantity distance;  // to a point light
+    MaybeQuantity distance{};  // to a point light
   };
   Direction light_direction(size_t k, int light, const std::string& words, const std::string& sub);
   ExprId specular_cosine(QuantityId L, QuantityId NdotL, bool lit, int light, const std::string& words,

@@ -18,7 +18,7 @@ struct LitPoint {
   QuantityId normal;          // the step holding the unit normal
   std::string normal_symbol;  // its symbol, "\\hat{N}_{A}"
   std::string where;          // "at vertex A"
-  MaybeQuantity position;     // where the point is, when a point light or the eye's position needs it
+  MaybeQuantity position{};   // where the point is, when a point light or the eye's position needs it
 };
 
 // Adds N̂·L̂, R̂ and R̂·V̂ for each light, then the intensity
