@@ -649,6 +649,7 @@ struct Marker::Marking {
   Bound all;                         // in derivation order
   std::vector<const Value*> answer;  // by the key's QuantityId
   std::vector<char> correct;  // by the key's QuantityId: an answer marked correct (they are marked in derivation order)
+  bool spread = false;        // each answer's spread found (spread_answers)
   std::optional<std::optional<Worked>> theirs;                        // the key's trees on all of them
   std::vector<std::optional<std::optional<Worked>>> theirs_mistaken;  // each mistake's, sized when first needed
   std::vector<char> named;                                            // by mistaken_ index, sized when first named
@@ -802,13 +803,38 @@ std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Work
 // rounded, as well as every number that rounds to it: a step worked from it follows from
 // whatever the key's would give, so that handing it in never takes credit away.
 void Marker::right_as_written(Marking& m, size_t i) const {
-  Answer& a = m.all[i];
-  m.correct[a.q] = 1;
+  m.correct[m.all[i].q] = 1;
+  if (m.spread) take_in_key(m.all[i]);
+}
+
+// An answer marked correct stands for the key's value, exact or rounded, too.
+void Marker::take_in_key(Answer& a) const {
   const Value& key = key_.quantity(a.q).value;
   const int places = rules_.tolerance.mode == Tolerance::Mode::Rounding ? rules_.tolerance.digits : key_.decimals();
   for (int c = 0; c < a.spread.size(); ++c) {
     a.spread[c] =
         std::max({a.spread[c], std::fabs(a.value[c] - key[c]), std::fabs(a.value[c] - round_to(key[c], places))});
+  }
+}
+
+// What each answer stands for (Answer::spread), found when a step first needs more than the
+// key's range: every number that rounds to it at the places typed (where the reader kept the
+// text; else at least the problem's places), and for those marked correct so far the key's.
+void Marker::spread_answers(Marking& m) const {
+  if (m.spread) return;
+  m.spread = true;
+  for (size_t i = 0; i < m.all.size(); ++i) {
+    Answer& a = m.all[i];
+    const std::string& id = m.sub.answers[i].first;
+    const std::vector<std::string>* typed =
+        i < m.sub.typed.size() && m.sub.typed[i].first == id ? &m.sub.typed[i].second : typed_of(m.sub.typed, id);
+    for (int c = 0; c < a.value.size(); ++c) {
+      const int places = typed && static_cast<size_t>(c) < typed->size()
+                             ? decimals_written((*typed)[c])
+                             : std::max(decimals_written(format_given(a.value[c])), key_.decimals());
+      a.spread[c] = half_unit(places);
+    }
+    if (m.correct[a.q]) take_in_key(a);
   }
 }
 
@@ -836,6 +862,7 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
   }
   Bound earlier;  // outlives fallback, which refers to it
   std::optional<Worked> fallback;
+  spread_answers(m);
   const Worked* from_theirs = from_all(m);
   // If their numbers make some step impossible, each step is worked from the answers before it alone.
   if (!from_theirs && (earlier = before(m.all, q),
@@ -993,18 +1020,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
   size_t next = 0;
   for (const auto& [id, v] : sub.answers) {
     while (next < steps.size() && key_.name(steps[next]) != id) ++next;
-    m.all.push_back({next < steps.size() ? steps[next].quantity : *key_.find(id), v, v});
-    // What it stands for: every number that rounds to it at the places typed (where the
-    // reader kept the text; else at least the problem's places).
-    const std::vector<std::string>* typed = m.all.size() <= sub.typed.size() && sub.typed[m.all.size() - 1].first == id
-                                                ? &sub.typed[m.all.size() - 1].second
-                                                : typed_of(sub.typed, id);
-    for (int c = 0; c < v.size(); ++c) {
-      const int places = typed && static_cast<size_t>(c) < typed->size()
-                             ? decimals_written((*typed)[c])
-                             : std::max(decimals_written(format_given(v[c])), key_.decimals());
-      m.all.back().spread[c] = half_unit(places);
-    }
+    m.all.push_back({next < steps.size() ? steps[next].quantity : *key_.find(id), v, v});  // spread: spread_answers
     if (next == steps.size()) next = 0;
   }
   for (const Answer& a : m.all) m.answer[a.q] = &a.value;

@@ -288,6 +288,8 @@ class Marker {
   Bound before(const Bound& all, QuantityId q) const;
   void mark_answer(Marking& m, size_t i, Verdict& v) const;
   void right_as_written(Marking& m, size_t i) const;
+  void take_in_key(Answer& a) const;
+  void spread_answers(Marking& m) const;
   // The single mistake, or pair, that best explains the student's value of step q.
   const Worked* name_mistake(Marking& m, QuantityId q, const std::string& id, const Value& given) const;
   // repeated_mistake: whether the mistakes named in v lose the marks of step `id`.
