@@ -27,7 +27,10 @@ std::vector<std::string> step_ids(const Derivation& d) {
 }
 
 // A value in a sentence: a number as it prints, a vector or a colour as math.
-std::string as_math(const Derivation& d, const Value& v) { return v.is_number() ? d.display(v) : math(d.display(v)); }
+std::string as_math(const Derivation& d, const Value& v, int places = -1) {
+  const std::string shown = places < 0 ? d.display(v) : d.display(v, places);
+  return v.is_number() ? shown : math(shown);
+}
 
 // "$I_{Q} = 4.49$": a step's symbol and a value as the derivation prints it.
 std::string equals(const Derivation& d, const std::string& id, const Value& v) {
@@ -317,7 +320,7 @@ bool Marker::tells_apart(const IntervalValue& accepted, const Worked& mistaken, 
   const auto own = mistaken.d().find(id);
   const auto named = range(mistaken, id);
   if (!own || !named) return true;
-  return !within(key_.quantity(q).value, *named) && !within(mistaken.value(*own), accepted);
+  return !holds_key(*named, q) && !within(mistaken.value(*own), accepted);
 }
 
 void warn_indistinct(const Marker& marker, const std::string& file, std::ostream& out, std::set<std::string>* said) {
@@ -530,8 +533,7 @@ std::string Marker::mistake_message(const Worked& w, const std::string& id) cons
   const std::string worked =
       fmt::format("Worked that way, {}{}; the right value is {}.",
                   math(key_.quantity(*key_.find(id)).symbol + " = " + key_.display(w.value(wrong), places)),
-                  mistake_reach(w, id, w.value(wrong)),
-                  right.is_number() ? key_.display(right, places) : math(key_.display(right, places)));
+                  mistake_reach(w, id, w.value(wrong)), as_math(key_, right, places));
   if (w.also == Mistake::None) return explain_mistake(w.mistake, key_, w.d(), wrong, &w.main.n.carried) + " " + worked;
   return fmt::format("You made two mistakes together: you {}, and you {}. {}", mistake_summary(w.mistake),
                      mistake_summary(w.also), worked);
@@ -570,7 +572,7 @@ std::vector<Marker::MistakenValue> Marker::mistaken_values(const std::string& id
   for (const Mistaken& mk : mistaken_) {
     if (!mk.affected[*q]) continue;
     const auto named = range(mk.worked, id);
-    if (!named || within(key_.quantity(*q).value, *named)) continue;  // never named: it cannot be told from the key
+    if (!named || holds_key(*named, *q)) continue;  // never named: it cannot be told from the key
     out.push_back({mk.mistake, mk.worked.value(*mk.worked.d().find(id)), *named, mistake_message(mk.worked, id)});
   }
   return out;
@@ -693,7 +695,7 @@ const Marker::Worked* Marker::name_mistake(Marking& m, QuantityId q, const std::
     for (const Worked* w : {key_numbers ? &mk.worked : nullptr, own}) {
       const auto r = w ? range(*w, id) : std::nullopt;
       // Never a mistake whose range holds the key's own value: it cannot be told from the key.
-      if (!r || !within(given, *r) || within(key_.quantity(q).value, *r)) continue;
+      if (!r || !within(given, *r) || holds_key(*r, q)) continue;
       const double off = offset(given, w->value(*w->d().find(id)), *r);
       if ((named && !best_named) || (named == best_named && closer_mistake(off, best))) {
         best = off, best_named = named, best_worked = w;
@@ -872,26 +874,16 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
   // What follows from the student's own earlier answers: follow-through when one of them was
   // not right, and correct when all were (their rounding of right numbers, carried on). From
   // nothing handed in, nothing follows but the key.
-  struct Follows {
-    const Worked* w;
-    std::vector<QuantityId> used;  // by w's QuantityId
-    bool all_correct;
-  };
-  const auto follows_from = [&](const Worked* w) -> std::optional<Follows> {
-    const auto r = w ? range(*w, id) : std::nullopt;
-    if (!r || !within(given, *r)) return std::nullopt;
-    std::vector<QuantityId> used = worked_from(w->d(), w->main.n, *w->d().find(id));
-    if (used.empty()) return std::nullopt;
-    bool all_correct = true;
-    for (QuantityId u : used) all_correct = all_correct && m.correct[*key_.find(w->d().quantity(u).name)];
-    return Follows{w, std::move(used), all_correct};
-  };
-  std::optional<Follows> found = follows_from(from_theirs);
-  if (found) {
-    const Worked& w = *found->w;
+  const auto follows = from_theirs ? range(*from_theirs, id) : std::nullopt;
+  const std::vector<QuantityId> used =
+      follows && within(given, *follows)
+          ? worked_from(from_theirs->d(), from_theirs->main.n, *from_theirs->d().find(id))
+          : std::vector<QuantityId>();
+  if (!used.empty()) {
+    const Worked& w = *from_theirs;
     const QuantityId own = *w.d().find(id);
-    const std::vector<QuantityId>& used = found->used;
-    const bool all_correct = found->all_correct;
+    bool all_correct = true;
+    for (QuantityId u : used) all_correct = all_correct && m.correct[*key_.find(w.d().quantity(u).name)];
     v.status = all_correct ? Status::Correct : Status::FollowThrough;
     if (all_correct) right_as_written(m, i);
     if (m.words) {

@@ -313,6 +313,9 @@ class Marker {
   // Whether a tolerance tells a mistake (made on the key's numbers, at that tolerance) from the
   // key at step q, whose range there is `accepted`: each value outside the other's range.
   bool tells_apart(const IntervalValue& accepted, const Worked& mistaken, QuantityId q) const;
+  // Whether a mistake's range at step q holds the key's own value there: then the mistake is
+  // never named at q, as it cannot be told from a right answer.
+  bool holds_key(const IntervalValue& named, QuantityId q) const { return within(key_.quantity(q).value, named); }
   Ranges key_plain_ranges_;        // key_ranges_ without rounding inside a formula
   std::vector<char> inner_wider_;  // by QuantityId: whether key_ranges_ is wider than key_plain_ranges_
   // The entries of the key's scan-line table that are no step of the derivation (the pixels
