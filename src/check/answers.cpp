@@ -45,8 +45,13 @@ Value answer_value(ValueKind kind, const nlohmann::json& value, const JsonReader
 // The text of a JSON number as typed: a fraction's or exponent's from the parser's texts,
 // else (a whole number, which reads back as written) its value's.
 // `kept` is the parser's text for it, when it kept one.
-std::string json_number_text(const nlohmann::json& value, const std::string* kept) {
-  if (value.is_number_float()) return kept ? typed_text(*kept) : "";
+std::string json_number_text(const nlohmann::json& value, std::optional<std::string_view> kept) {
+  if (value.is_number_float()) {
+    if (!kept) return "";
+    // JSON's own form is the plain one but for an exponent's "E" and "+": most need no change.
+    if (kept->size() <= 32 && kept->find_first_of("E+") == std::string_view::npos) return std::string(*kept);
+    return typed_text(*kept);
+  }
   return value.is_number_unsigned() ? std::to_string(value.get<uint64_t>()) : std::to_string(value.get<int64_t>());
 }
 
@@ -103,9 +108,11 @@ Submission parse_submission(const nlohmann::json& document, const std::string& f
     answers.fail(fmt::format("{} answers; at most {} are read, and this derivation has {} steps",
                              answers.value().size(), kMaxAnswers, d.steps().size()));
   }
-  std::vector<std::pair<size_t, Value>> known;  // step index, answer
-  known.reserve(answers.value().size());
-  std::vector<const std::string*> key_of(d.steps().size(), nullptr);  // by step index: the key it came from
+  // By step index: the key each step's answer came from, and that answer (null: left blank,
+  // as shadestep blank writes it, so not handed in).
+  std::vector<const std::string*> key_of(d.steps().size(), nullptr);
+  std::vector<const nlohmann::json*> value_of(d.steps().size(), nullptr);
+  size_t handed_in = 0;
   for (const auto& [key, value] : answers.value().items()) {
     const Step* step = d.find_step(key);
     if (!step) {  // an alias ("gouraud"), or no step at all
@@ -121,22 +128,28 @@ Submission parse_submission(const nlohmann::json& document, const std::string& f
       answers.at(key).fail(fmt::format("{} and {} are the same step; give it once", quote(*key_of[index]), quote(key)));
     }
     key_of[index] = &key;
-    if (value.is_null()) continue;  // left blank (shadestep blank writes null): not handed in
-    known.emplace_back(index, answer_value(d.value(*step).kind, value, answers, key));
+    if (!value.is_null()) value_of[index] = &value, ++handed_in;
+  }
+  // In the order of the derivation, the numbers as typed beside them.
+  s.answers.reserve(handed_in);
+  s.typed.reserve(handed_in);
+  for (size_t index = 0; index < value_of.size(); ++index) {
+    if (!value_of[index]) continue;
+    const nlohmann::json& value = *value_of[index];
+    const Step& step = d.steps()[index];
+    s.answers.emplace_back(d.name(step), answer_value(d.value(step).kind, value, answers, *key_of[index]));
     // As typed: each number's text, when every one was kept.
     std::vector<std::string> typed;
     if (value.is_number()) {
-      typed.push_back(json_number_text(value, texts ? texts->find(value) : nullptr));
+      typed.push_back(json_number_text(value, texts ? texts->find(value) : std::nullopt));
     } else {
+      typed.reserve(value.size());
       for (size_t i = 0; i < value.size(); ++i)
-        typed.push_back(json_number_text(value[i], texts ? texts->find(value, i) : nullptr));
+        typed.push_back(json_number_text(value[i], texts ? texts->find(value, i) : std::nullopt));
     }
     if (std::none_of(typed.begin(), typed.end(), [](const std::string& t) { return t.empty(); }))
-      s.typed.emplace_back(d.name(*step), std::move(typed));
+      s.typed.emplace_back(d.name(step), std::move(typed));
   }
-  std::sort(known.begin(), known.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  s.answers.reserve(known.size());
-  for (auto& [index, answer] : known) s.answers.emplace_back(d.name(d.steps()[index]), std::move(answer));
   return s;
 }
 

@@ -40,7 +40,8 @@ struct Submission {
   // Cells that hold no number, in the order of the file (a spreadsheet and Moodle's responses
   // have them; an answers file in JSON with a string for a number is refused whole).
   std::vector<BadCell> bad;
-  // The numbers as typed, where the reader kept them (a step absent is shown by its value).
+  // The numbers as typed, where the reader kept them (a step absent is shown by its value);
+  // in the order of `answers` where it can be, which finds each the quickest.
   TypedNumbers typed;
   // The student's name, where the file gives it (Moodle's "First name" and "Last name").
   std::string name;

@@ -40,18 +40,20 @@ std::string equals(const Derivation& d, const std::string& id, const Value& v) {
 // The student's answers a step of d was worked from: the bound steps (by n) its formula
 // reaches without passing through another bound step, in derivation order.
 std::vector<QuantityId> worked_from(const Derivation& d, const Numbers& n, QuantityId id) {
-  std::vector<QuantityId> found, todo = references(d.pool(), d.step_of(id)->formula);
-  std::set<QuantityId> seen;
+  const auto first = d.reads(id);
+  std::vector<QuantityId> found, todo(first.begin(), first.end());
+  std::vector<char> seen(d.quantities().size(), 0);
   while (!todo.empty()) {
     const QuantityId at = todo.back();
     todo.pop_back();
-    if (!seen.insert(at).second) continue;
+    if (seen[at]) continue;
+    seen[at] = 1;
     const Step* s = d.step_of(at);
     if (!s) continue;
     if (n.bound[at])
       found.push_back(at);
     else
-      for (QuantityId r : references(d.pool(), s->formula)) todo.push_back(r);
+      for (QuantityId r : d.reads(at)) todo.push_back(r);
   }
   std::sort(found.begin(), found.end());  // quantities are numbered in derivation order
   return found;
@@ -154,7 +156,7 @@ std::optional<Marker::Mistaken> Marker::make_mistaken(Mistake m, Mistake also) c
     const Step* s = d.step_of(q);
     if (!s) continue;
     bool c = s->mistaken;
-    for (QuantityId r : references(d.pool(), s->formula)) c = c || changed[r];
+    for (QuantityId r : d.reads(q)) c = c || changed[r];
     changed[q] = c;
   }
   // What may_explain walks, found once: for each step the steps it reads from which a step
@@ -164,7 +166,7 @@ std::optional<Marker::Mistaken> Marker::make_mistaken(Mistake m, Mistake also) c
     made.ref_start[q] = static_cast<QuantityId>(made.refs.size());
     const Step* s = d.step_of(q);
     if (!s) continue;
-    for (QuantityId r : references(d.pool(), s->formula)) {
+    for (QuantityId r : d.reads(q)) {
       if (changed[r]) made.refs.push_back(r);
     }
   }
@@ -195,7 +197,7 @@ std::optional<Marker::Mistaken> Marker::make_mistaken(Mistake m, Mistake also) c
       seen[at] = 1;
       const MaybeQuantity k = made.to_key[at];
       if (at != made.from_key[q] && k && made.affected[*k]) made.above.push_back(*k);
-      for (QuantityId r : references(d.pool(), s->formula)) todo.push_back(r);
+      for (QuantityId r : d.reads(at)) todo.push_back(r);
     }
   }
   made.above_start.back() = static_cast<QuantityId>(made.above.size());
@@ -248,6 +250,13 @@ Marker::Marker(Problem problem, const std::optional<std::string>& tolerance)
       const Interval &a = key_ranges_[q][i], &b = key_plain_ranges_[q][i];
       if (a.lo != b.lo || a.hi != b.hi) inner_wider_[q] = 1;
     }
+  }
+  // The places an answer marked correct is taken to stand for the key's value rounded at.
+  const int key_places = rules_.tolerance.mode == Tolerance::Mode::Rounding ? rules_.tolerance.digits : key_.decimals();
+  key_rounded_.reserve(key_.quantities().size());
+  for (const Quantity& quantity : key_.quantities()) {
+    Value& r = key_rounded_.emplace_back(quantity.value);
+    for (int c = 0; c < r.size(); ++c) r[c] = round_to(r[c], key_places);
   }
   required_.assign(key_.quantities().size(), 0);
   for (const auto& id : rules_.required) {
@@ -811,11 +820,9 @@ void Marker::right_as_written(Marking& m, size_t i) const {
 
 // An answer marked correct stands for the key's value, exact or rounded, too.
 void Marker::take_in_key(Answer& a) const {
-  const Value& key = key_.quantity(a.q).value;
-  const int places = rules_.tolerance.mode == Tolerance::Mode::Rounding ? rules_.tolerance.digits : key_.decimals();
+  const Value &key = key_.quantity(a.q).value, &rounded = key_rounded_[a.q];
   for (int c = 0; c < a.spread.size(); ++c) {
-    a.spread[c] =
-        std::max({a.spread[c], std::fabs(a.value[c] - key[c]), std::fabs(a.value[c] - round_to(key[c], places))});
+    a.spread[c] = std::max({a.spread[c], std::fabs(a.value[c] - key[c]), std::fabs(a.value[c] - rounded[c])});
   }
 }
 
@@ -995,6 +1002,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
             {},
             std::vector<const Value*>(key_.quantities().size(), nullptr),
             std::vector<char>(key_.quantities().size(), 0),
+            {},
             {},
             {},
             {},

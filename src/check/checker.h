@@ -316,8 +316,9 @@ class Marker {
   // Whether a mistake's range at step q holds the key's own value there: then the mistake is
   // never named at q, as it cannot be told from a right answer.
   bool holds_key(const IntervalValue& named, QuantityId q) const { return within(key_.quantity(q).value, named); }
-  Ranges key_plain_ranges_;        // key_ranges_ without rounding inside a formula
-  std::vector<char> inner_wider_;  // by QuantityId: whether key_ranges_ is wider than key_plain_ranges_
+  Ranges key_plain_ranges_;         // key_ranges_ without rounding inside a formula
+  std::vector<char> inner_wider_;   // by QuantityId: whether key_ranges_ is wider than key_plain_ranges_
+  std::vector<Value> key_rounded_;  // by QuantityId: the key's value rounded as take_in_key rounds it
   // The entries of the key's scan-line table that are no step of the derivation (the pixels
   // after the first two, …), sorted by id: the key's value and what is accepted, as the key
   // works the table and, under rounding:K, as it is worked by hand (carry: displayed at K).

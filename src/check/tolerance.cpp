@@ -137,11 +137,12 @@ namespace {
 // Not the formula over the intervals themselves, which takes a number the formula reads
 // twice at both ends at once: (1 − t) I_Q + t I_R with t = 0.75 ± 0.005 moves by 0.01, where
 // intervals would give ± 0.105.
-Value spread_reach(const Derivation& d, const Numbers& n, ExprId formula, const Value& value) {
+Value spread_reach(const Derivation& d, const Numbers& n, QuantityId q, const Value& value) {
   Value out = value;
   for (int c = 0; c < out.size(); ++c) out[c] = 0;
   if (n.spread.empty()) return out;
-  for (const QuantityId r : references(d.pool(), formula)) {
+  const ExprId formula = d.step_of(q)->formula;
+  for (const QuantityId r : d.reads(q)) {
     if (!n.bound[r] || !n.spread[r]) continue;
     const Value& h = *n.spread[r];
     for (int i = 0; i < h.size(); ++i) {
@@ -202,7 +203,7 @@ IntervalValue accepted_range(const Derivation& d, const Numbers& n, QuantityId q
     for (int i = 0; i < reach.size(); ++i) reach[i] = hull(reach[i], Interval(value[i]));
   }
   if (!n.spread.empty()) {  // under every tolerance, what follows from all a student's numbers stand for
-    const Value by = spread_reach(d, n, s->formula, value);
+    const Value by = spread_reach(d, n, q, value);
     for (int i = 0; i < reach.size(); ++i) reach[i] = widen(reach[i], by[i]);
   }
   // Cut to what the problem allows (a cosine above 1 is nobody's honest rounding), then

@@ -113,6 +113,22 @@ const RefText& Derivation::ref_text(QuantityId id) const {
   return *cached;
 }
 
+std::span<const QuantityId> Derivation::reads(QuantityId q) const {
+  if (reads_start_.size() != quantities_.size() + 1) {  // first asked for, or the derivation has grown
+    reads_.clear(), reads_start_.clear();
+    reads_start_.reserve(quantities_.size() + 1);
+    for (QuantityId at = 0; at < quantities_.size(); ++at) {
+      reads_start_.push_back(static_cast<uint32_t>(reads_.size()));
+      if (const Step* s = step_of(at)) {
+        const std::vector<QuantityId> r = references(pool_, s->formula);
+        reads_.insert(reads_.end(), r.begin(), r.end());
+      }
+    }
+    reads_start_.push_back(static_cast<uint32_t>(reads_.size()));
+  }
+  return {reads_.data() + reads_start_[q], reads_.data() + reads_start_[q + 1]};
+}
+
 bool Derivation::zeroed(ExprId e) const {
   // Nodes are only ever added, and a node reads quantities added before it, whose carried
   // values do not change: the answer of each node holds for good.

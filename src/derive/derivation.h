@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -109,6 +110,9 @@ class Derivation {
   // Whether a clamp zeroes the formula node e over the carried values (clamped_to_zero):
   // worked out once per node, when first asked for, as the values of what it reads never change.
   bool zeroed(ExprId e) const;
+  // The quantities the step of quantity q reads, in order of first appearance (references()
+  // of its formula; none for a given datum): found for every step when first asked for.
+  std::span<const QuantityId> reads(QuantityId q) const;
 
  private:
   friend class DerivationBuilder;
@@ -128,7 +132,9 @@ class Derivation {
   // ref_text of each quantity, made when first asked for: a quantity is printed in every
   // formula that reads it. A quantity does not change once added, except to be marked written.
   mutable std::vector<std::optional<RefText>> ref_texts_;
-  mutable std::vector<signed char> zeroed_;  // zeroed() of each node: 1, 0, or −1 before it is asked
+  mutable std::vector<signed char> zeroed_;    // zeroed() of each node: 1, 0, or −1 before it is asked
+  mutable std::vector<QuantityId> reads_;      // reads() of every quantity, one after another,
+  mutable std::vector<uint32_t> reads_start_;  // from reads_start_[q] to reads_start_[q + 1]
 };
 
 // What printing a formula needs of a derivation: how its quantities print, and their carried values.

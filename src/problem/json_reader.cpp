@@ -65,8 +65,16 @@ struct DuplicateKey {
 class JsonTextsBuilder {
  public:
   static constexpr size_t kMember = JsonNumberTexts::kMember;
-  static void add(JsonNumberTexts& t, const json* at, size_t index, const std::string& text) {
-    if (at) t.entries_.push_back({at, index, text});
+  static void add(JsonNumberTexts& t, const json* at, size_t index, std::string_view text) {
+    if (!at) return;
+    t.entries_.push_back({at, index, static_cast<uint32_t>(t.text_.size()), static_cast<uint32_t>(text.size())});
+    t.text_ += text;
+  }
+  // Room for the texts of a document of `size` bytes, so that few are moved as it is read:
+  // one number in every twelve bytes, of seven characters, as an answers file's are.
+  static void reserve(JsonNumberTexts& t, size_t size) {
+    t.entries_.reserve(size / 12);
+    t.text_.reserve(size / 12 * 7);
   }
   static void sort(JsonNumberTexts& t) {
     std::sort(t.entries_.begin(), t.entries_.end(),
@@ -74,10 +82,11 @@ class JsonTextsBuilder {
   }
 };
 
-const std::string* JsonNumberTexts::find(const json* at, size_t index) const {
+std::optional<std::string_view> JsonNumberTexts::find(const json* at, size_t index) const {
   const auto it = std::lower_bound(entries_.begin(), entries_.end(), std::tie(at, index),
                                    [](const Entry& e, const auto& k) { return std::tie(e.at, e.index) < k; });
-  return it != entries_.end() && it->at == at && it->index == index ? &it->text : nullptr;
+  if (it == entries_.end() || it->at != at || it->index != index) return std::nullopt;
+  return std::string_view(text_).substr(it->from, it->size);
 }
 
 namespace {
@@ -184,6 +193,7 @@ json parse_json_text(const std::string& text, const std::string& file, JsonNumbe
   try {
     json document;
     DomBuilder builder(document, number_texts);
+    if (number_texts) JsonTextsBuilder::reserve(*number_texts, text.size());
     json::sax_parse(text, &builder);
     if (number_texts) JsonTextsBuilder::sort(*number_texts);
     return document;

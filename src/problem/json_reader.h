@@ -1,11 +1,13 @@
 // Reading user JSON with errors that name the file and the JSON pointer.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "math/vec.h"
@@ -23,20 +25,22 @@ using nlohmann::json;
 // which can move as its own array grows, keeps none). Kept as they are read, and sorted once.
 class JsonNumberTexts {
  public:
-  // The text of `value`, the member of an object; of element `index` of the array `value`.
-  const std::string* find(const json& value) const { return find(&value, kMember); }
-  const std::string* find(const json& array, size_t index) const { return find(&array, index); }
+  // The text of `value`, the member of an object; of element `index` of the array `value`
+  // (nothing when none was kept).
+  std::optional<std::string_view> find(const json& value) const { return find(&value, kMember); }
+  std::optional<std::string_view> find(const json& array, size_t index) const { return find(&array, index); }
 
  private:
   friend class JsonTextsBuilder;
   static constexpr size_t kMember = static_cast<size_t>(-1);
-  const std::string* find(const json* at, size_t index) const;
-  struct Entry {
+  std::optional<std::string_view> find(const json* at, size_t index) const;
+  struct Entry {  // plain, so that sorting moves no strings
     const json* at;
     size_t index;
-    std::string text;
+    uint32_t from, size;  // in text_
   };
   std::vector<Entry> entries_;  // sorted by (at, index) once the document is read
+  std::string text_;            // every text kept, one after another
 };
 
 // Parses text as JSON. Syntax errors, an empty document and nesting deeper than
