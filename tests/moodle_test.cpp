@@ -8,6 +8,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "check/answers.h"
 #include "check/moodle_bank.h"
@@ -16,6 +17,7 @@
 #include "derive/solver.h"
 #include "render/render_moodle.h"
 #include "test_support.h"
+#include "text/quote.h"
 #include "text/xml.h"
 
 using namespace shadestep;
@@ -441,4 +443,62 @@ TEST_CASE("a Moodle attempt's part that is no number is marked incorrect, the re
   std::string why;
   CHECK_FALSE(moodle_number("2e10", why));
   CHECK(why == "a number out of range (at most 1e9 in size): \"2e10\"");
+}
+
+// Issue 29: numbers as Moodle's numerical question reads them (apply_units in
+// question/type/numerical/questiontype.php): every space removed, the exponent's forms, a
+// separator at the end, and one comma alone as the attempt's language has it.
+TEST_CASE("moodle_number reads what Moodle reads, and says when a comma was a thousands separator", "[moodle]") {
+  const auto read = [](const char* text, bool comma = false) {
+    std::string why, typed, note;
+    const auto v = moodle_number(text, why, &typed, comma, &note);
+    return std::tuple(v, typed, note);
+  };
+  CHECK(read("1.23X10^0") == std::tuple(std::optional(1.23), std::string("1.23e0"), std::string()));
+  CHECK(std::get<0>(read("2.01 x 10^0")) == 2.01);
+  CHECK(std::get<0>(read("- 0.15")) == -0.15);
+  CHECK(std::get<0>(read("\xE2\x88\x92"
+                         "0.15")) == -0.15);  // U+2212, the minus sign
+  CHECK(read("0.44,") == std::tuple(std::optional(0.44), std::string("0.44"), std::string()));
+  CHECK(std::get<0>(read(".5")) == 0.5);
+  CHECK(std::get<0>(read("4.")) == 4.0);
+  CHECK(std::get<0>(read("386 x 10^-2")) == Approx(3.86).epsilon(1e-15));
+  // One comma alone: English reads thousands (and says so); a language that writes 1,20 a point.
+  CHECK(read("4,47") == std::tuple(std::optional(447.0), std::string("447"),
+                                   std::string("Read as 447: Moodle reads a comma as a thousands separator here.")));
+  CHECK(read("4,47", true) == std::tuple(std::optional(4.47), std::string("4.47"), std::string()));
+  // With a "." or several commas, every comma separates thousands, in either language.
+  CHECK(std::get<0>(read("1,234,567", true)) == 1234567.0);
+  CHECK(std::get<0>(read("1.234,5", true)) == 1.2345);
+  CHECK(std::get<2>(read("4,470.50")).empty());
+  for (const char* no : {"n/a", "-", "4.4x", "e5", "1e", "x10^2", ""}) {
+    std::string why;
+    CHECK_FALSE(moodle_number(no, why));
+    CHECK(why == "not a number: " + quote(no));
+  }
+}
+
+// Issue 29: the question cell as Moodle's download writes it (format_text: each line break
+// three spaces, tags stripped), the attempt's state, and each slot's variant.
+TEST_CASE("a Responses download's question text names its variant whatever follows, slot by slot", "[moodle]") {
+  shadestep::testing::TempDir dir;
+  const std::string file =
+      dir.write("responses.csv",
+                "\xEF\xBB\xBF"
+                "Email address,Status,Question 1,Response 1,Question 2,Response 2\n"
+                "a@x.example,Finished,\"Say hello. _____\",part 1: hello,"
+                "\"Variant: s1 \xC2\xB7 template: rogers-surface      Polygon 1 lies in the plane \\(2z - 4 = 0\\)…\","
+                "part 1: 3.86\n"
+                "b@x.example,In progress,-,-,-,-\n"
+                "c@x.example,-,-,-,-,-\n");
+  const MoodleResponses responses(file);
+  REQUIRE(responses.slots() == 2);
+  CHECK(responses.has_question_text());
+  CHECK_FALSE(responses.named_variant(0, 0));
+  CHECK(responses.named_variant(0, 1) == std::pair<std::string, std::string>("s1", "rogers-surface"));
+  CHECK(responses.only_slot(0) == 1);
+  CHECK(responses.status(0) == "Finished");
+  CHECK(responses.status(1) == "In progress");
+  CHECK(responses.status(2) == "-");
+  CHECK(responses.slot_number(1) == 2);
 }

@@ -365,7 +365,8 @@ TEST_CASE("check --variants refuses a folder that is not one vary wrote", "[vary
   fs::copy_file(dir.file("v/rogers-surface-001.json"), dir.file("v/copy.json"));
   const CliResult twice = run({"check", "--variants", dir.file("v"), sub, "--gradebook", grades});
   CHECK(twice.status == 2);
-  CHECK(twice.err == dir.file("v/rogers-surface-001.json") + ": /variant/student: student \"001\" has a variant in " +
+  CHECK(twice.err == dir.file("v/rogers-surface-001.json") +
+                         ": /variant/student: student \"001\" has a variant of \"rogers-surface\" in " +
                          dir.file("v/copy.json") + " too\n");
   fs::remove(dir.file("v/copy.json"));
   fs::copy_file(source_path("problems/rogers-surface.json"), dir.file("v/rogers-surface.json"));

@@ -45,6 +45,9 @@ struct Submission {
   TypedNumbers typed;
   // The student's name, where the file gives it (Moodle's "First name" and "Last name").
   std::string name;
+  // A word on how a number was read, where one is needed, by step id ("Read as 447: Moodle
+  // reads a comma as a thousands separator here."): the report puts it before the verdict's.
+  std::vector<std::pair<std::string, std::string>> read_as;
 };
 
 // A number's text as typed, in the plain form a report shows it in: an optional "-", digits

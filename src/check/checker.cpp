@@ -985,6 +985,11 @@ void Marker::mark_bad_cells(const Submission& sub, bool words, Report& report) c
 
 void Marker::add_as_typed(const Submission& sub, bool words, Report& report) const {
   report.student_name = sub.name;
+  for (size_t i = 0; words && i < sub.read_as.size(); ++i) {  // how a number was read, before its verdict
+    for (Verdict& v : report.verdicts) {
+      if (v.id == sub.read_as[i].first) v.message = sub.read_as[i].second + " " + v.message;
+    }
+  }
   if (report.student_name.empty() && problem_.variant && !sub.student.empty() &&
       problem_.variant->student == sub.student)
     report.student_name = problem_.variant->name;

@@ -15,7 +15,7 @@ namespace shadestep {
 
 namespace {
 
-constexpr size_t kNone = static_cast<size_t>(-1);
+constexpr size_t kNone = static_cast<size_t>(-1);  // MoodleResponses::kNoColumn
 
 // The slot N of a header "WORD N" (Response 3 → 3), or 0.
 size_t slot_of(std::string_view header, std::string_view word) {
@@ -37,6 +37,10 @@ std::optional<std::pair<std::string, std::string>> variant_line(std::string_view
   if (at == std::string_view::npos) return std::nullopt;
   std::string_view line = text.substr(at + kVariant.size());
   line = line.substr(0, line.find_first_of("\r\n"));
+  // Moodle's download writes each line break of a cell as three spaces
+  // (table_default_export_format_parent::format_text, lib/table/classes/base_export_format.php):
+  // the line ends at the first two spaces together, which no variant's id or stem holds.
+  line = line.substr(0, line.find("  "));
   const size_t t = line.rfind(kTemplate);
   if (t == std::string_view::npos) return std::nullopt;
   const std::string id(trim_blanks(line.substr(0, t))), stem(trim_blanks(line.substr(t + kTemplate.size())));
@@ -46,46 +50,67 @@ std::optional<std::pair<std::string, std::string>> variant_line(std::string_view
 
 }  // namespace
 
-std::optional<double> moodle_number(std::string_view text, std::string& why, std::string* typed) {
-  std::string plain;  // the number with its thousands separators dropped, as read_decimal takes it
+std::optional<double> moodle_number(std::string_view text, std::string& why, std::string* typed, bool decimal_comma,
+                                    std::string* note) {
+  // As qtype_numerical_answer_processor::apply_units (question/type/numerical/questiontype.php)
+  // takes a response: every space removed, and an exponent's other forms made "e".
+  std::string s;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == ' ') continue;
+    if (text.substr(i, 3) == "\xE2\x88\x92") {  // U+2212, the minus sign, read as the "-" it means
+      s += '-', i += 2;
+      continue;
+    }
+    s += text[i];
+  }
+  std::string t;  // with "e" for each exponent's form (and "X10^" too, which Moodle's pattern leaves out)
+  for (size_t i = 0; i < s.size();) {
+    const size_t times = s[i] == 'x' || s[i] == 'X' || s[i] == '*' ? 1 : s.compare(i, 2, "\xC3\x97") == 0 ? 2 : 0;
+    size_t skip = s[i] == 'e' || s[i] == 'E' ? 1 : 0;
+    if (times && s.compare(i + times, 4, "10**") == 0) skip = times + 4;
+    if (times && s.compare(i + times, 3, "10^") == 0) skip = times + 3;
+    if (skip) {
+      size_t j = i + skip;
+      if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+      if (j < s.size() && digit(s[j])) {
+        t += 'e', i += skip;
+        continue;
+      }
+    }
+    t += s[i++];
+  }
+  // A "." present, or several ",": each "," separates thousands. One "," alone is the
+  // attempt's language's: a decimal point where that is a comma, else a thousands separator.
+  const auto commas = std::count(t.begin(), t.end(), ',');
+  bool thousands = false;
+  if (t.find('.') == std::string::npos && commas == 1 && decimal_comma) {
+    std::replace(t.begin(), t.end(), ',', '.');
+  } else if (commas > 0) {
+    thousands = t.find('.') == std::string::npos && commas == 1;
+    t.erase(std::remove(t.begin(), t.end(), ','), t.end());
+  }
+  // Then the number: [+-]?(\d+(\.\d*)?|\.\d+)(e[-+]?\d+)?, and nothing after it.
+  std::string plain;
   size_t i = 0, digits = 0;
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) {
-    if (text[i] == '-') plain += '-';
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) {
+    if (t[i] == '-') plain += '-';
     ++i;
   }
-  for (; i < text.size() && (digit(text[i]) || text[i] == ','); ++i) {
-    if (text[i] != ',') plain += text[i], ++digits;
-  }
-  if (i < text.size() && text[i] == '.') {
-    plain += text[i++];
-    for (; i < text.size() && digit(text[i]); ++i) plain += text[i], ++digits;
+  for (; i < t.size() && digit(t[i]); ++i) plain += t[i], ++digits;
+  if (i < t.size() && t[i] == '.') {
+    plain += t[i++];
+    for (; i < t.size() && digit(t[i]); ++i) plain += t[i], ++digits;
   }
   bool ok = digits > 0;
-  if (ok && i < text.size()) {
-    // An exponent: e or E, or x, *, × then 10^ or 10**.
-    std::string_view rest = text.substr(i);
-    size_t skip = 0;
-    if (rest[0] == 'e' || rest[0] == 'E') {
-      skip = 1;
-    } else {
-      const size_t times = rest[0] == 'x' || rest[0] == '*' ? 1 : rest.substr(0, 2) == "\xC3\x97" ? 2 : 0;
-      if (times && rest.substr(times, 4) == "10**")
-        skip = times + 4;
-      else if (times && rest.substr(times, 3) == "10^")
-        skip = times + 3;
-    }
-    ok = skip > 0;
-    i += skip;
-    if (ok) {
-      plain += 'e';
-      if (i < text.size() && (text[i] == '+' || text[i] == '-')) plain += text[i++];
-      const size_t from = i;
-      for (; i < text.size() && digit(text[i]); ++i) plain += text[i];
-      ok = i > from;
-    }
+  if (ok && i < t.size() && t[i] == 'e') {
+    plain += t[i++];
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) plain += t[i++];
+    const size_t from = i;
+    for (; i < t.size() && digit(t[i]); ++i) plain += t[i];
+    ok = i > from;
   }
   double v = 0;
-  if (!ok || i != text.size()) {
+  if (!ok || i != t.size()) {
     why = "not a number: " + quote(text);
     return std::nullopt;
   }
@@ -99,11 +124,14 @@ std::optional<double> moodle_number(std::string_view text, std::string& why, std
     return std::nullopt;
   }
   if (typed) *typed = typed_text(plain);
+  if (note && thousands) {
+    *note = fmt::format("Read as {}: Moodle reads a comma as a thousands separator here.", typed_text(plain));
+  }
   return v;
 }
 
-MoodleResponses::MoodleResponses(const std::string& path)
-    : file_(path == "-" ? "<stdin>" : path), first_name_(kNone), last_name_(kNone) {
+MoodleResponses::MoodleResponses(const std::string& path, bool decimal_comma)
+    : file_(path == "-" ? "<stdin>" : path), decimal_comma_(decimal_comma), first_name_(kNone), last_name_(kNone) {
   const std::string text = read_input_file(path);
   records_ = parse_csv(text, file_, sniff_csv_separator(text));
   if (records_.empty()) throw InputError(file_, "", "empty; expected a Moodle quiz's Responses report (CSV)");
@@ -115,6 +143,7 @@ MoodleResponses::MoodleResponses(const std::string& path)
     if (const size_t n = slot_of(h, "question ")) questions.emplace_back(n, k);
     if (h == "first name" || h == "firstname") first_name_ = k;
     if (h == "last name" || h == "surname" || h == "lastname") last_name_ = k;
+    if (h == "status" || h == "state") status_ = k;
     if (h.rfind("grade/", 0) == 0) {
       std::string why;
       quiz_grade_ = moodle_number(h.substr(6), why).value_or(0);
@@ -142,6 +171,7 @@ MoodleResponses::MoodleResponses(const std::string& path)
   for (const auto& response : responses) {
     const size_t slot = response.first;
     responses_.push_back(response.second);
+    slot_numbers_.push_back(slot);
     const auto q = std::find_if(questions.begin(), questions.end(), [&](const auto& p) { return p.first == slot; });
     questions_.push_back(q == questions.end() ? kNone : q->second);
   }
@@ -169,15 +199,15 @@ std::string MoodleResponses::name(size_t r) const {
   return first.empty() || last.empty() ? first + last : first + " " + last;
 }
 
-std::optional<std::pair<std::string, std::string>> MoodleResponses::named_variant(size_t r) const {
-  for (const size_t k : questions_) {
-    if (k == kNone) continue;
-    const auto& fields = records_.at(r + 1).fields;
-    if (k < fields.size()) {
-      if (auto v = variant_line(fields[k])) return v;
-    }
-  }
-  return std::nullopt;
+bool MoodleResponses::has_question_text() const {
+  return std::any_of(questions_.begin(), questions_.end(), [](size_t k) { return k != kNone; });
+}
+
+std::optional<std::pair<std::string, std::string>> MoodleResponses::named_variant(size_t r, size_t slot) const {
+  const size_t k = questions_.at(slot);
+  const auto& fields = records_.at(r + 1).fields;
+  if (k == kNone || k >= fields.size()) return std::nullopt;
+  return variant_line(fields[k]);
 }
 
 const std::pair<std::string, size_t>* MoodleResponses::grade_key() const {
@@ -199,20 +229,18 @@ void MoodleResponses::fail(size_t record, size_t k, const std::string& message) 
   throw InputError(file_, "", where(record, k) + ": " + message);
 }
 
-size_t MoodleResponses::response_column(size_t r) const {
-  if (responses_.size() == 1) return responses_[0];
-  const auto& fields = records_.at(r + 1).fields;
+size_t MoodleResponses::only_slot(size_t r) const {
+  if (responses_.size() == 1) return 0;
   for (size_t i = 0; i < responses_.size(); ++i) {
-    if (questions_[i] != kNone && questions_[i] < fields.size() && variant_line(fields[questions_[i]]))
-      return responses_[i];
+    if (named_variant(r, i)) return i;
   }
   fail(r + 1, responses_[0],
        "no question of this attempt names a variant (\"Variant: ID · template: STEM\"), so "
        "which response is shadestep's is not known");
 }
 
-Submission MoodleResponses::submission(size_t r, const Marker& marker, const std::string& student) const {
-  const size_t record = r + 1, k = response_column(r);
+Submission MoodleResponses::submission(size_t r, size_t slot, const Marker& marker, const std::string& student) const {
+  const size_t record = r + 1, k = responses_.at(slot);
   const std::string summary = cell(r, k);
   const Derivation& key = marker.key();
   Submission s;
@@ -254,8 +282,10 @@ Submission MoodleResponses::submission(size_t r, const Marker& marker, const std
     std::vector<std::string> typed(static_cast<size_t>(v.size()));
     for (int c = 0; c < v.size(); ++c, ++part) {
       if (parts[part].empty()) continue;
-      std::string why;
-      const std::optional<double> x = moodle_number(parts[part], why, &typed[static_cast<size_t>(c)]);
+      std::string why, note;
+      const std::optional<double> x =
+          moodle_number(parts[part], why, &typed[static_cast<size_t>(c)], decimal_comma_, &note);
+      if (!note.empty()) s.read_as.emplace_back(key.name(*step), note);
       if (!x) {
         if (!bad) {
           s.bad.push_back(

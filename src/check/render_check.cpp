@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "derive/mistakes.h"
+#include "derive/step_id.h"
+#include "problem/csv.h"
 #include "problem/json_reader.h"
 #include "render/render_json.h"
 #include "text/markdown.h"
@@ -93,7 +96,9 @@ std::string step_words_of(const Marker& marker, const std::string& id) {
 
 std::string words(const Marker& marker, const Verdict& v) { return step_words_of(marker, v.id); }
 
-std::string csv_field(std::string s) {
+// A cell of free text: one a spreadsheet would run as a formula is kept as text (ids stay as
+// they are, in Moodle's gradebook: csv_field).
+std::string text_cell(std::string s) {
   // A cell a spreadsheet would run as a formula is kept as text; a tab or a carriage return
   // may come before the formula (OWASP's CSV injection rules), so a cell starting with one is too.
   if (!s.empty() && std::string_view("=+-@\t\r").find(s[0]) != std::string_view::npos) s = "'" + s;
@@ -222,10 +227,25 @@ nlohmann::json check_json(const Marker& marker, const Report& report) {
           {"verdicts", verdicts}};
 }
 
+namespace {
+
+std::vector<GradebookColumn> columns_of(const Marker& marker) {
+  std::vector<GradebookColumn> out;
+  for (const auto& id : marker.rules().required) {
+    out.push_back({id, rich_to_plain(step_words(marker.key().quantity(*marker.key().find(id)).id))});
+  }
+  return out;
+}
+
+}  // namespace
+
 Gradebook::Gradebook(const Marker& columns, std::optional<MoodleGrades> moodle)
-    : required_(columns.rules().required),
-      repeated_(columns.rules().repeated_once ? "once" : "every"),
-      moodle_(std::move(moodle)) {
+    : Gradebook(columns_of(columns), columns.rules().repeated_once, std::move(moodle)) {}
+
+Gradebook::Gradebook(std::vector<GradebookColumn> columns, bool repeated_once, std::optional<MoodleGrades> moodle,
+                     size_t questions)
+    : repeated_(repeated_once ? "once" : "every"), moodle_(std::move(moodle)), questions_(questions) {
+  for (auto& c : columns) required_.push_back(std::move(c.id)), words_.push_back(std::move(c.words));
   if (moodle_) {
     csv_ = csv_field(moodle_->identity) + ",Score,Out of";
     if (moodle_->quiz_grade > 0) csv_ += "," + csv_field("Grade/" + fmt::format("{:.2f}", moodle_->quiz_grade));
@@ -233,7 +253,8 @@ Gradebook::Gradebook(const Marker& columns, std::optional<MoodleGrades> moodle)
     return;
   }
   csv_ = "student,file,score,max,repeated_mistake";
-  for (const auto& id : required_) csv_ += "," + csv_field(id);
+  for (size_t q = 1; q <= questions_; ++q) csv_ += ",question " + std::to_string(q);
+  for (const auto& id : required_) csv_ += "," + text_cell(id);
   csv_ += ",error\n";
 }
 
@@ -256,41 +277,55 @@ std::string bad_cells_text(const Report& r) {
   return out;
 }
 
-void Gradebook::add(const Report& r, const std::string& identity) {
+namespace {
+
+// A verdict in the words a student reads in Moodle's feedback: "correct", "follows from your
+// earlier answers", "incorrect: you left out the ambient term", "not handed in".
+std::string verdict_words(const Verdict* v, const Report& r, const std::string& id) {
+  if (!v || v->status == Status::Missing) return "not handed in";
+  if (v->status == Status::Correct) return "correct";
+  if (v->status == Status::FollowThrough) return "follows from your earlier answers";
+  std::string out = "incorrect";
+  const auto bad = std::find_if(r.bad.begin(), r.bad.end(), [&](const BadCell& b) { return b.id == id; });
+  if (bad != r.bad.end()) return out + ": " + bad->why;
+  if (v->mistake) out += ": you " + mistake_summary(*v->mistake);
+  if (v->also) out += ", and you " + mistake_summary(*v->also);
+  return out;
+}
+
+}  // namespace
+
+void Gradebook::add(const Report& r, const std::string& identity, const std::vector<double>& question_scores) {
   if (moodle_) {
     std::string feedback = score_text(r.score) + " of " + score_text(r.max) + ".";
-    for (const auto& id : required_) {
-      const Verdict* v = verdict_of(r, id);
-      feedback += " " + id + ": " + (v ? status_name(v->status) : std::string("missing"));
-      if (v && v->mistake)
-        feedback += " (" + mistake_code(*v->mistake) + (v->also ? ", " + mistake_code(*v->also) : "") + ")";
-      const auto bad = std::find_if(r.bad.begin(), r.bad.end(), [&](const BadCell& b) { return b.id == id; });
-      if (bad != r.bad.end()) feedback += " (" + bad->why + ")";
-      feedback += ";";
+    for (size_t i = 0; i < required_.size(); ++i) {
+      feedback += " " + words_[i] + ": " + verdict_words(verdict_of(r, required_[i]), r, required_[i]) + ".";
     }
-    feedback.back() = '.';
+    // The identity as it is: Moodle matches it to a user letter for letter.
     csv_ += csv_field(identity.empty() ? r.name() : identity) + "," + score_text(r.score) + "," + score_text(r.max);
     if (moodle_->quiz_grade > 0) {
       csv_ += "," + fmt::format("{:.2f}", r.max > 0 ? r.score / r.max * moodle_->quiz_grade : 0.0);
     }
-    csv_ += "," + csv_field(feedback) + "\n";
+    csv_ += "," + text_cell(feedback) + "\n";
     return;
   }
-  csv_ += csv_field(r.name()) + "," + csv_field(r.file) + "," + score_text(r.score) + "," + score_text(r.max) + "," +
+  csv_ += text_cell(r.name()) + "," + text_cell(r.file) + "," + score_text(r.score) + "," + score_text(r.max) + "," +
           repeated_;
+  for (size_t q = 0; q < questions_; ++q)
+    csv_ += "," + (q < question_scores.size() ? score_text(question_scores[q]) : "");
   for (const auto& id : required_) {
     const Verdict* v = verdict_of(r, id);
     csv_ += ',';
     if (v) csv_ += status_name(v->status);
   }
-  csv_ += "," + csv_field(bad_cells_text(r)) + "\n";
+  csv_ += "," + text_cell(bad_cells_text(r)) + "\n";
 }
 
-void Gradebook::add_error(const std::string& file, const std::string& error) {
+void Gradebook::add_error(const std::string& file, const std::string& error, const std::string& student) {
   if (moodle_) return;  // no row: an empty grade would clear the student's grade in Moodle
-  csv_ += csv_field(file) + "," + csv_field(file) + ",,," + repeated_;
-  for (size_t i = 0; i < required_.size(); ++i) csv_ += ",";
-  csv_ += "," + csv_field(error) + "\n";
+  csv_ += text_cell(student.empty() ? file : student) + "," + text_cell(file) + ",,," + repeated_;
+  for (size_t i = 0; i < questions_ + required_.size(); ++i) csv_ += ",";
+  csv_ += "," + text_cell(error) + "\n";
 }
 
 std::string gradebook_csv(const Marker& marker, const std::vector<GradebookRow>& rows) {

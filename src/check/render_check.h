@@ -47,29 +47,42 @@ struct MoodleGrades {
   double quiz_grade = 0;
 };
 
+// A required step's column in a gradebook: its id ("gouraud.I_A", or "2:gouraud.I_A" for
+// question 2 of a quiz), and the step in words for a student ("Gouraud: intensity at A").
+struct GradebookColumn {
+  std::string id, words;
+};
+
 // A gradebook's CSV, written a row at a time as each submission is marked: student, file,
-// score, max, repeated_mistake (the rule the marks were given by: "once" or "every"), one
-// verdict column per required step of `columns`, error (why a submission could not be read,
-// or which of its cells hold no number: bad_cells_text). A class's
-// submissions, their reports and verdicts need not outlive their marking; only the text of
-// the rows is kept. With `moodle`, the CSV Moodle's grade import takes: the identity, Score,
-// Out of, the score scaled to the quiz's grade (when known), and Feedback (each required
-// step's verdict); a submission that could not be marked has no row, since an empty grade
-// would clear the student's grade there.
+// score, max, repeated_mistake (the rule the marks were given by: "once" or "every"), the
+// score of each question of a quiz ("question 1", …, when there are several), one verdict
+// column per required step, error (why a submission could not be read, or which of its
+// cells hold no number: bad_cells_text). A class's submissions, their reports and verdicts
+// need not outlive their marking; only the text of the rows is kept. With `moodle`, the CSV
+// Moodle's grade import takes: the identity (as it is, with no spreadsheet's formula guard,
+// or Moodle would match no user), Score, Out of, the score scaled to the quiz's grade (when
+// known), and Feedback (each required step's verdict in words); a submission that could not
+// be marked has no row, since an empty grade would clear the student's grade there.
 class Gradebook {
  public:
   explicit Gradebook(const Marker& columns, std::optional<MoodleGrades> moodle = std::nullopt);
-  // identity: the student's in the Moodle form (an email or ID number), else the report's name.
-  void add(const Report& report, const std::string& identity = "");
-  // A submission that could not be read: its file and why.
-  void add_error(const std::string& file, const std::string& error);
+  // questions: the number of a quiz's questions, whose scores have columns (0: one, with none).
+  Gradebook(std::vector<GradebookColumn> columns, bool repeated_once, std::optional<MoodleGrades> moodle,
+            size_t questions = 0);
+  // identity: the student's in the Moodle form (an email or ID number), else the report's
+  // name; question_scores: each question's score, with several.
+  void add(const Report& report, const std::string& identity = "", const std::vector<double>& question_scores = {});
+  // A submission that could not be read, or was not marked: its file, why, and the student
+  // when known (else the file stands for them).
+  void add_error(const std::string& file, const std::string& error, const std::string& student = "");
   const std::vector<std::string>& columns() const { return required_; }
   const std::string& csv() const { return csv_; }
 
  private:
-  std::vector<std::string> required_;
+  std::vector<std::string> required_, words_;
   std::string repeated_;  // the rule for a repeated mistake: "once" or "every"
   std::optional<MoodleGrades> moodle_;
+  size_t questions_ = 0;
   std::string csv_;
 };
 

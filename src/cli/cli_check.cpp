@@ -56,6 +56,16 @@ void add_check(CLI::App& app, CheckArgs& a) {
   add_choice<bool>(check, "--gradebook-format", a.moodle_gradebook, "The gradebook's form",
                    {{"shadestep", false}, {"moodle", true}})
       ->default_str("shadestep");
+  add_choice<CheckArgs::Attempts>(
+      check, "--attempts", a.attempts,
+      "With --moodle-responses, which of a user's finished attempts counts, as the quiz's grading method",
+      {{"highest", CheckArgs::Attempts::Highest},
+       {"first", CheckArgs::Attempts::First},
+       {"last", CheckArgs::Attempts::Last}})
+      ->default_str("highest");
+  check->add_flag("--decimal-comma", a.decimal_comma,
+                  "With --moodle-responses, read one comma in a number as a decimal point (1,20 is 1.2), as "
+                  "Moodle does for attempts in a language that writes it so");
   add_max_output(check, a.max_output);
 }
 
@@ -318,6 +328,9 @@ int run_check(CheckArgs a, std::ostream& out, std::ostream& err) {
       [](const std::string& word, CheckArgs::Format) { return "." + word; },
       [](CheckArgs::Format, CheckArgs::Format) { return false; });
   check_options(a);
+  if (a.moodle_responses.empty() && (a.decimal_comma || a.attempts != CheckArgs::Attempts::Highest)) {
+    throw UsageError("--attempts and --decimal-comma are for a Moodle quiz's attempts: give --moodle-responses FILE");
+  }
   if (!a.moodle_responses.empty()) return run_check_moodle(a, out, err);
   if (!a.variants.empty() && !a.problem.empty()) {  // no PROBLEM: every file named is a submission
     std::vector<std::string> submissions{a.problem};

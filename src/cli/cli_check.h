@@ -26,10 +26,13 @@ struct CheckArgs {
   std::string output;
   std::string tolerance;
   std::string gradebook;
-  std::string variants;                        // --variants DIR: mark each submission against its student's variant
-  std::string out_dir;                         // --out-dir DIR: a report per submission, DIR/STUDENT.EXT
-  std::string moodle_responses;                // --moodle-responses FILE: a Moodle quiz's Responses report
-  bool moodle_gradebook = false;               // --gradebook-format moodle: for Moodle's grade import
+  std::string variants;           // --variants DIR: mark each submission against its student's variant
+  std::string out_dir;            // --out-dir DIR: a report per submission, DIR/STUDENT.EXT
+  std::string moodle_responses;   // --moodle-responses FILE: a Moodle quiz's Responses report
+  bool moodle_gradebook = false;  // --gradebook-format moodle: for Moodle's grade import
+  enum class Attempts { Highest, First, Last };
+  Attempts attempts = Attempts::Highest;       // --attempts: which of a user's finished attempts counts
+  bool decimal_comma = false;                  // --decimal-comma: the attempts' language writes 1,20
   size_t max_output = kMaxOutputBytes;         // --max-output
   const CLI::Option* format_option = nullptr;  // given or not (else -o FILE's extension picks it)
 };

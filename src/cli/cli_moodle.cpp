@@ -1,7 +1,9 @@
 // `check --moodle-responses`: a Moodle quiz's attempts marked as `check` marks them.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <ostream>
 
@@ -10,6 +12,7 @@
 #include "check/render_check.h"
 #include "cli/cli_check.h"
 #include "cli/cli_vary.h"
+#include "derive/step_id.h"
 #include "problem/error.h"
 #include "text/quote.h"
 #include "text/rich_text.h"
@@ -20,63 +23,209 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Who made each attempt, and the variant it is marked against.
-class Attempts {
- public:
-  Attempts(const CheckArgs& a, const MoodleResponses& responses) : a_(a), responses_(responses) {}
+// The state of an attempt that is marked (quiz_attempt::state_name(FINISHED): "statefinished"
+// in mod/quiz/lang/en/quiz.php). The others are "In progress", "Overdue" and "Never
+// submitted"; a user with no attempt has "-".
+constexpr std::string_view kFinished = "Finished";
 
-  // The student of row r: with --variants, the variant its question text names, or else
-  // the first of its identity columns that a variant's student is; without, its identity.
-  // InputError "FILE: row N: …" for an attempt that no variant is for.
-  std::string student(size_t r, const VariantMarkers* variants) const {
-    const size_t row = responses_.row(r);
-    if (!variants) {
-      for (const auto& [header, k] : responses_.identities()) {
-        if (std::string v = responses_.cell(r, k); !v.empty()) return v;
+// One row of the download: a user's attempt (or a user with none), marked or why not.
+struct Attempt {
+  size_t r = 0;
+  std::string user;        // the user's identity: the first identity column filled in, else the name
+  std::string identity;    // the user's in the column Moodle's grade import is keyed by
+  std::string file;        // "FILE:ROW"
+  std::string not_marked;  // why it is not marked (its state, or what is wrong with it), else empty
+  bool finished = false;   // finished, though perhaps not marked for an error
+  // Each of shadestep's questions, marked, with the variant file it was marked against ("":
+  // the problem's): a variant's marker may be let go of before the reports are written.
+  std::vector<std::pair<std::string, Report>> questions;
+  Report total;                // all of them in one, "2:gouraud.I_P" for question 2's
+  std::vector<double> scores;  // each question's score
+};
+
+// The quiz's questions that are shadestep's, each a slot of the download, and what is marked
+// in each: the required steps of the first variant (or the problem) met in it.
+struct Quiz {
+  std::vector<size_t> slots;
+  std::vector<std::vector<std::string>> required;  // by question
+};
+
+class MoodleMarking {
+ public:
+  MoodleMarking(const CheckArgs& a, const MoodleResponses& responses, VariantMarkers* variants, const Marker* plain,
+                Detail detail)
+      : a_(a), responses_(responses), variants_(variants), plain_(plain), detail_(detail) {}
+
+  // The questions that are shadestep's: with one problem, the only slot (or the one whose
+  // question names a variant); with variants, each slot a question of some attempt names one in.
+  Quiz quiz() {
+    Quiz q;
+    if (!variants_) {
+      q.slots.push_back(responses_.slots() == 1 ? 0 : kUnknownSlot);
+      q.required.push_back(plain_->rules().required);
+      return q;
+    }
+    for (size_t slot = 0; slot < responses_.slots(); ++slot) {
+      for (size_t r = 0; r < responses_.rows(); ++r) {
+        const auto named = responses_.named_variant(r, slot);
+        const std::string* file = named ? variants_->file_of(named->first, named->second) : nullptr;
+        if (!file) continue;
+        q.slots.push_back(slot);
+        q.required.push_back(variants_->marker(*file).rules().required);
+        break;
       }
-      const std::string name = responses_.name(r);
-      return name.empty() ? fmt::format("row {}", row) : name;
     }
-    if (const auto named = responses_.named_variant(r)) {
-      if (!variants->file_of(named->first)) {
-        throw InputError(responses_.file(), "",
-                         fmt::format("row {}: the question names the variant of {}, which is not in {}", row,
-                                     quote(named->first), a_.variants));
-      }
-      return named->first;
-    }
-    std::vector<std::string> tried;
-    for (const auto& [header, k] : responses_.identities()) {
-      const std::string v = responses_.cell(r, k);
-      if (v.empty()) continue;
-      if (variants->file_of(v)) return v;
-      tried.push_back(header + " " + quote(v));
-    }
-    throw InputError(responses_.file(), "",
-                     fmt::format("row {}: no variant in {} is this attempt's: {}", row, a_.variants,
-                                 tried.empty() ? std::string("it has no ID number, email address or username, and its "
-                                                             "question text names no variant")
-                                               : "no variant's student is its " + and_list(tried)));
+    return q;
   }
 
-  // The variant the question text names must be of the template it names.
-  void check_template(size_t r, const Marker& marker) const {
-    const auto named = responses_.named_variant(r);
-    const auto& variant = marker.problem().variant;
-    if (!named || !variant) return;
-    const std::string stem = fs::path(variant->template_name).stem().string();
-    if (!named->second.empty() && named->second != stem) {
-      throw InputError(
-          responses_.file(), "",
-          fmt::format("row {}: the question names template {}, but the variant of {} in {} is of {}", responses_.row(r),
-                      quote(named->second), quote(named->first), a_.variants, quote(stem)));
+  Attempt mark(size_t r, const Quiz& quiz) {
+    Attempt t;
+    t.r = r;
+    t.file = fmt::format("{}:{}", responses_.file(), responses_.row(r));
+    t.user = user_of(r);
+    const auto* key = responses_.grade_key();
+    t.identity = key ? responses_.cell(r, key->second) : "";
+    const std::string status = responses_.status(r);
+    if (!status.empty() && status != kFinished) {
+      t.not_marked = status == "-" ? "no attempt" : fmt::format("the attempt is {}, not {}", quote(status), kFinished);
+      return t;
     }
+    t.finished = true;
+    try {
+      for (size_t i = 0; i < quiz.slots.size(); ++i) {
+        const size_t slot = quiz.slots[i] == kUnknownSlot ? responses_.only_slot(r) : quiz.slots[i];
+        std::string whose, file;  // whose: said when the variant is not the user's own
+        const Marker& marker = marker_of(r, slot, quiz.required[i], whose, file);
+        Submission s = responses_.submission(r, slot, marker, t.user);
+        if (quiz.slots.size() > 1) s.file += fmt::format(", question {}", responses_.slot_number(slot));
+        s.file += whose;
+        t.questions.emplace_back(file, marker.mark(s, detail_));
+      }
+    } catch (const InputError& e) {
+      t.not_marked = e.message();
+      t.questions.clear();
+      return t;
+    }
+    t.total = combined(t.questions);
+    return t;
   }
 
  private:
+  static constexpr size_t kUnknownSlot = static_cast<size_t>(-1);
+
+  // The user of row r: their first identity column filled in, else their name, else the row.
+  std::string user_of(size_t r) const {
+    for (const auto& [header, k] : responses_.identities()) {
+      if (std::string v = responses_.cell(r, k); !v.empty()) return v;
+    }
+    const std::string name = responses_.name(r);
+    return name.empty() ? fmt::format("row {}", responses_.row(r)) : name;
+  }
+
+  // The marker of row r's question in slot: the problem's, or the variant its question text
+  // names (whoever's it is: whose then says so when it is not this user's).
+  const Marker& marker_of(size_t r, size_t slot, const std::vector<std::string>& required, std::string& whose,
+                          std::string& variant) {
+    if (!variants_) return *plain_;
+    const auto named = responses_.named_variant(r, slot);
+    const std::string where = fmt::format("row {}: ", responses_.row(r));
+    if (!named) {
+      throw InputError(responses_.file(), "",
+                       where + fmt::format("the question in slot {} names no variant (\"Variant: ID · template: "
+                                           "STEM\"), though other attempts' do: the quiz drew another question",
+                                           responses_.slot_number(slot)));
+    }
+    const std::string* file = variants_->file_of(named->first, named->second);
+    if (!file) {
+      throw InputError(responses_.file(), "",
+                       where + fmt::format("the question names the variant of {} of template {}, which is not in {}",
+                                           quote(named->first), quote(named->second), a_.variants));
+    }
+    variant = *file;
+    const Marker& marker = variants_->marker(*file);
+    if (marker.rules().required != required) {
+      throw InputError(*file, "",
+                       "its required steps differ from the other variants' of its question, so it has no column in "
+                       "the gradebook");
+    }
+    // The user's own when the variant's student is one of their identities, or its roster's
+    // name is theirs (a site that shows the email address alone, a roster of ID numbers).
+    const auto& origin = marker.problem().variant;
+    bool own = origin && !origin->name.empty() && origin->name == responses_.name(r);
+    for (const auto& [header, k] : responses_.identities()) own = own || responses_.cell(r, k) == named->first;
+    if (!own) whose = fmt::format(" (the variant of {}, which the quiz gave this attempt)", named->first);
+    return marker;
+  }
+
+  // The questions' reports as one: each verdict's id "N:id" for question N when there are several.
+  static Report combined(const std::vector<std::pair<std::string, Report>>& questions) {
+    if (questions.size() == 1) return questions[0].second;
+    Report total = questions[0].second;
+    total.verdicts.clear(), total.bad.clear();
+    total.score = total.max = 0;
+    for (size_t i = 0; i < questions.size(); ++i) {
+      const Report& r = questions[i].second;
+      const std::string prefix = std::to_string(i + 1) + ":";
+      for (Verdict v : r.verdicts) {
+        v.id = prefix + v.id;
+        total.verdicts.push_back(std::move(v));
+      }
+      for (BadCell b : r.bad) {
+        b.id = prefix + b.id;
+        total.bad.push_back(std::move(b));
+      }
+      total.score += r.score, total.max += r.max;
+    }
+    total.file = total.file.substr(0, total.file.find(", question "));
+    return total;
+  }
+
   const CheckArgs& a_;
   const MoodleResponses& responses_;
+  VariantMarkers* variants_;
+  const Marker* plain_;
+  Detail detail_;
 };
+
+// The gradebook's columns: each question's required steps, "N:id" and "Question N, …" in
+// words when the quiz has several.
+std::vector<GradebookColumn> quiz_columns(const Quiz& quiz, VariantMarkers* variants, const Marker* plain,
+                                          const MoodleResponses& responses) {
+  std::vector<GradebookColumn> out;
+  for (size_t i = 0; i < quiz.required.size(); ++i) {
+    const Marker* marker = plain;
+    if (variants) {  // the first variant met in this slot: its steps' words are every variant's
+      for (size_t r = 0; r < responses.rows() && marker == plain; ++r) {
+        const auto named = responses.named_variant(r, quiz.slots[i]);
+        if (const std::string* file = named ? variants->file_of(named->first, named->second) : nullptr)
+          marker = &variants->marker(*file);
+      }
+    }
+    for (const auto& id : quiz.required[i]) {
+      std::string words = rich_to_plain(step_words(marker->key().quantity(*marker->key().find(id)).id));
+      if (quiz.required.size() == 1) {
+        out.push_back({id, std::move(words)});
+      } else {
+        out.push_back({std::to_string(i + 1) + ":" + id, fmt::format("Question {}, {}", i + 1, words)});
+      }
+    }
+  }
+  return out;
+}
+
+// Which of a user's attempts counts: the finished and marked one by the grading method,
+// else (none was) nothing.
+const Attempt* counted(const std::vector<const Attempt*>& mine, CheckArgs::Attempts method) {
+  const Attempt* best = nullptr;
+  for (const Attempt* t : mine) {
+    if (!t->not_marked.empty()) continue;
+    if (!best || method == CheckArgs::Attempts::Last ||
+        (method == CheckArgs::Attempts::Highest && t->total.score > best->total.score)) {
+      best = t;
+    }
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -88,7 +237,7 @@ int run_check_moodle(const CheckArgs& a, std::ostream& out, std::ostream& err) {
   if (!a.submissions.empty() || a.variants.empty() == a.problem.empty()) {
     throw UsageError("--moodle-responses FILE takes either PROBLEM or --variants DIR, and no answer files");
   }
-  const MoodleResponses responses(a.moodle_responses);
+  const MoodleResponses responses(a.moodle_responses, a.decimal_comma);
   const std::pair<std::string, size_t>* key = responses.grade_key();
   if (a.moodle_gradebook && !key) {
     throw InputError(responses.file(), "",
@@ -101,41 +250,97 @@ int run_check_moodle(const CheckArgs& a, std::ostream& out, std::ostream& err) {
   std::vector<std::string> inputs{a.moodle_responses};
   if (!a.variants.empty()) {
     variants.emplace(a.variants, tolerance, &err);
-    for (const auto& [student, file] : variants->by_student()) inputs.push_back(file);
+    for (const auto& file : variants->files()) inputs.push_back(file);
+    // A quiz drawing a random question from a category serves a student any variant: only
+    // the question text says which.
+    if (!responses.has_question_text()) {
+      throw InputError(responses.file(), "",
+                       "the download has no question text, so which variant each attempt was given is not known: "
+                       "download the Responses report again with \"Question text\" ticked among what it shows");
+    }
   } else {
     plain.emplace(load_problem(a.problem), tolerance);
     warn_indistinct(*plain, a.problem, err);
     inputs.push_back(a.problem);
   }
-  const Attempts attempts(a, responses);
-  const VariantMarkers* v = variants ? &*variants : nullptr;
-  auto where = [&](size_t r) { return fmt::format("{}:{}", responses.file(), responses.row(r)); };
+  VariantMarkers* v = variants ? &*variants : nullptr;
+  const Marker* p = plain ? &*plain : nullptr;
+  MoodleMarking marking(a, responses, v, p, detail_for(a));
+  const Quiz quiz = marking.quiz();
+  if (quiz.slots.empty()) {
+    throw InputError(
+        responses.file(), "",
+        fmt::format("no attempt's question names a variant in {} (\"Variant: ID · template: STEM\")", a.variants));
+  }
+
+  // Every row marked, then each user's rows in the order they first appear.
+  std::vector<Attempt> attempts;
+  attempts.reserve(responses.rows());
+  for (size_t r = 0; r < responses.rows(); ++r) attempts.push_back(marking.mark(r, quiz));
+  std::vector<std::string> users;
+  std::map<std::string, std::vector<const Attempt*>> by_user;
+  for (const Attempt& t : attempts) {
+    auto& mine = by_user[t.user];
+    if (mine.empty()) users.push_back(t.user);
+    mine.push_back(&t);
+  }
+
+  // The reports of --out-dir: one per counted attempt, and with several questions one per question.
   std::vector<std::pair<std::string, std::string>> names;
-  for (size_t r = 0; !a.out_dir.empty() && r < responses.rows(); ++r) {
-    try {
-      names.emplace_back(attempts.student(r, v), where(r));
-    } catch (const InputError&) {  // an error row, with no report
+  std::vector<const Attempt*> counts(users.size(), nullptr);
+  for (size_t u = 0; u < users.size(); ++u) {
+    counts[u] = counted(by_user[users[u]], a.attempts);
+    if (!counts[u]) continue;
+    for (size_t q = 0; q < counts[u]->questions.size(); ++q) {
+      const std::string who = quiz.slots.size() == 1 ? users[u] : fmt::format("{} (question {})", users[u], q + 1);
+      names.emplace_back(who, counts[u]->file);
     }
   }
   ReportFiles reports(a, names, inputs);
-  Gradebook book(variants ? variants->marker(variants->by_student().begin()->second) : *plain,
-                 moodle_grades(a, key ? key->first : "ID number", responses.quiz_grade()));
-  const std::vector<std::string> columns = book.columns();
+  Gradebook book(quiz_columns(quiz, v, p, responses),
+                 (p ? p : &variants->marker(variants->files().front()))->rules().repeated_once,
+                 moodle_grades(a, key ? key->first : "ID number", responses.quiz_grade()),
+                 quiz.slots.size() > 1 ? quiz.slots.size() : 0);
   bool all_passed = true;
-  const Detail detail = detail_for(a);
-  for (size_t r = 0; r < responses.rows(); ++r) {
-    gradebook_row(
-        book, responses.file(),
-        [&] {
-          const std::string student = attempts.student(r, v);
-          const Marker& marker = variants ? variants->marker_of(student, responses.file(), "",
-                                                                fmt::format("row {}: ", responses.row(r)), &columns)
-                                          : *plain;
-          attempts.check_template(r, marker);
-          return Marked{marker.mark(responses.submission(r, marker, student), detail), &marker,
-                        key ? responses.cell(r, key->second) : ""};
-        },
-        reports, out, all_passed);
+  for (size_t u = 0; u < users.size(); ++u) {
+    const auto& mine = by_user[users[u]];
+    const Attempt* c = counts[u];
+    // A user with no attempt that counts has one row, saying why: their last finished attempt's
+    // error, else their last row's state. Every attempt not counted is said on the terminal.
+    const Attempt* shown = nullptr;
+    for (const Attempt* t : mine) {
+      if (!c && (!shown || t->finished || !shown->finished)) shown = t;
+    }
+    for (const Attempt* t : mine) {
+      if (t == c) continue;
+      const std::string why = !t->not_marked.empty()
+                                  ? t->not_marked
+                                  : fmt::format("--attempts {} counts the attempt at row {}",
+                                                a.attempts == CheckArgs::Attempts::Highest ? "highest"
+                                                : a.attempts == CheckArgs::Attempts::First ? "first"
+                                                                                           : "last",
+                                                responses.row(c->r));
+      out << fmt::format("{}: not marked: {}\n", escape_controls(t->file), escape_controls(why));
+      if (t == shown) {
+        book.add_error(t->file, t->finished ? why : "not marked: " + why, t->user);
+        all_passed = false;
+      }
+    }
+    if (!c) continue;
+    const Report& total = c->total;
+    all_passed = all_passed && total.passed();
+    const std::string bad = bad_cells_text(total);
+    out << fmt::format("{}: {} of {}{}\n", escape_controls(total.name()), total.score, total.max,
+                       bad.empty() ? "" : " (" + escape_controls(bad) + ")");
+    std::vector<double> scores;
+    for (const auto& [marker, report] : c->questions) scores.push_back(report.score);
+    book.add(total, c->identity, quiz.slots.size() > 1 ? scores : std::vector<double>());
+    for (size_t q = 0; reports.on() && q < c->questions.size(); ++q) {
+      Report report = c->questions[q].second;
+      if (quiz.slots.size() > 1) report.student = fmt::format("{} (question {})", users[u], q + 1);
+      const std::string& file = c->questions[q].first;
+      reports.write(file.empty() ? *p : variants->marker(file), report);
+    }
   }
   write_file_atomically(a.gradebook, book.csv(), inputs);
   reports.commit();

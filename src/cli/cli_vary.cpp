@@ -98,14 +98,26 @@ VariantMarkers::VariantMarkers(const std::string& dir, const std::optional<std::
     const JsonReader root(document, file);
     if (!document.is_object() || !root.has("variant")) root.fail("not a variant: it has no \"variant\" object");
     const JsonReader student = root.at("variant").at("student");
-    const auto [it, added] = by_student_.emplace(student.string(), file);
-    if (!added) student.fail(fmt::format("student {} has a variant in {} too", quote(student.string()), it->second));
+    const std::string stem = fs::path(root.at("variant").at("template").string()).stem().string();
+    const auto [it, added] = by_variant_.emplace(std::pair(student.string(), stem), file);
+    if (!added) {
+      student.fail(
+          fmt::format("student {} has a variant of {} in {} too", quote(student.string()), quote(stem), it->second));
+    }
+    files_.push_back(file);
+    if (!by_student_.emplace(student.string(), file).second) several_.insert(student.string());
   }
+  for (const std::string& student : several_) by_student_.erase(student);
 }
 
 const std::string* VariantMarkers::file_of(const std::string& student) const {
   const auto it = by_student_.find(student);
   return it == by_student_.end() ? nullptr : &it->second;
+}
+
+const std::string* VariantMarkers::file_of(const std::string& student, const std::string& stem) const {
+  const auto it = by_variant_.find(std::pair(student, stem));
+  return it == by_variant_.end() ? nullptr : &it->second;
 }
 
 const Marker& VariantMarkers::marker(const std::string& file) {
@@ -123,6 +135,12 @@ const Marker& VariantMarkers::marker(const std::string& file) {
 const Marker& VariantMarkers::marker_of(const std::string& student, const std::string& file, const std::string& pointer,
                                         const std::string& where, const std::vector<std::string>* columns) {
   const std::string* variant = file_of(student);
+  if (!variant && several_.count(student)) {
+    throw InputError(file, pointer,
+                     where + fmt::format("student {} has variants of several templates in {}: mark each template's "
+                                         "answers against a folder of its variants alone",
+                                         quote(student), dir_));
+  }
   if (!variant)
     throw InputError(file, pointer, where + fmt::format("student {} has no variant in {}", quote(student), dir_));
   const Marker& m = marker(*variant);
@@ -191,13 +209,13 @@ int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submi
   if (a.gradebook.empty()) return check_one_variant(a, variants, submissions[0], out);
   if (!a.output.empty()) throw UsageError("-o writes one report; with --gradebook the marks go to the CSV");
   std::vector<std::string> inputs = submissions;
-  for (const auto& [student, file] : variants.by_student()) inputs.push_back(file);
+  for (const auto& file : variants.files()) inputs.push_back(file);
   ReportFiles reports(
       a, a.out_dir.empty() ? std::vector<std::pair<std::string, std::string>>() : submission_names(submissions),
       inputs);
   // The gradebook's columns: the required steps of the first variant, which every variant of
   // one template shares.
-  Gradebook book(variants.marker(variants.by_student().begin()->second),
+  Gradebook book(variants.marker(variants.files().front()),
                  moodle_grades(a, all_emails(variants.by_student()) ? "Email address" : "ID number"));
   const std::vector<std::string> columns = book.columns();
   bool all_passed = true;
@@ -205,7 +223,7 @@ int run_check_variants(const CheckArgs& a, const std::vector<std::string>& submi
   for (const auto& file : submissions) {
     if (is_answers_csv(file)) {  // a row each, marked against the variant of its student
       const AnswersTable table(file);
-      const Marker& first = variants.marker(variants.by_student().begin()->second);
+      const Marker& first = variants.marker(variants.files().front());
       table.check_columns(first);
       for (size_t r = 0; r < table.rows(); ++r) {
         gradebook_row(

@@ -48,9 +48,15 @@ class VariantMarkers {
   // With warn, the lines of warn_indistinct for each variant when its marker is first made,
   // a line the same but for the variant's file once.
   VariantMarkers(const std::string& dir, const std::optional<std::string>& tolerance, std::ostream* warn = nullptr);
+  // Each student's variant file, of students with variants of one template only.
   const std::map<std::string, std::string>& by_student() const { return by_student_; }
-  // The variant file of the student, or nullptr.
+  // Every variant file in the folder.
+  const std::vector<std::string>& files() const { return files_; }
+  // The variant file of the student (a student with variants of several templates has none
+  // by student alone), or nullptr.
   const std::string* file_of(const std::string& student) const;
+  // The student's variant of the template whose file's stem is `stem` ("rogers-surface"), or nullptr.
+  const std::string* file_of(const std::string& student, const std::string& stem) const;
   // The marker of a variant file, made when not among the last kMarkersKept.
   const Marker& marker(const std::string& file);
   // The marker of the student's variant; with columns, its required steps must be those.
@@ -62,7 +68,10 @@ class VariantMarkers {
  private:
   std::string dir_;
   std::optional<std::string> tolerance_;
+  std::vector<std::string> files_;
   std::map<std::string, std::string> by_student_;
+  std::map<std::pair<std::string, std::string>, std::string> by_variant_;  // by (student, template's stem)
+  std::set<std::string> several_;  // students with variants of several templates
   std::vector<std::pair<std::string, std::unique_ptr<const Marker>>> markers_;  // the latest first
   std::ostream* warn_;
   std::set<std::string> warned_;  // the lines said, without their file
