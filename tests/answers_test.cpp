@@ -260,15 +260,19 @@ TEST_CASE("a number's text as typed is kept, in one plain form", "[answers]") {
   const nlohmann::json deep = parse_json_text(R"([[1.50, 2.50], [3.50]])", "n.json", &nested);
   CHECK_FALSE(nested.find(deep[0], 0));
   const Submission s = parse_submission(document, "a.json", key, "P", &texts);
-  const auto* i_a = typed_of(s.typed, "gouraud.I_A");
-  REQUIRE(i_a);
-  CHECK(*i_a == std::vector<std::string>{"4.250"});
-  const auto* flat = typed_of(s.typed, "flat.I_P");  // a whole number reads back as written
-  REQUIRE(flat);
-  CHECK(*flat == std::vector<std::string>{"4"});
-  const auto* n = typed_of(s.typed, "phong.Nhat_P");
-  REQUIRE(n);
-  CHECK(*n == std::vector<std::string>{"-0.140", "0.24e0", "1e-0"});
+  // Each as typed: its places, and its text where they would not print it back.
+  const auto as_typed = [&s](const std::string& id) {
+    const Typed* t = typed_of(s.typed, id);
+    std::vector<std::string> out;
+    const auto& answer = std::find_if(s.answers.begin(), s.answers.end(), [&](const auto& a) { return a.first == id; });
+    for (int c = 0; t && c < answer->second.size(); ++c) out.push_back(t->text(answer->second, c));
+    return out;
+  };
+  CHECK(as_typed("gouraud.I_A") == std::vector<std::string>{"4.250"});
+  CHECK(typed_of(s.typed, "gouraud.I_A")->texts.empty());        // 4.25 at 3 places prints it back
+  CHECK(as_typed("flat.I_P") == std::vector<std::string>{"4"});  // a whole number reads back as written
+  CHECK(as_typed("phong.Nhat_P") == std::vector<std::string>{"-0.140", "0.24e0", "1e-0"});
+  CHECK(typed_of(s.typed, "phong.Nhat_P")->places == std::array<signed char, 3>{3, 2, 0});
   // Without the texts, a fraction's is not kept: the report shows its value.
   CHECK_FALSE(typed_of(parse_submission(document, "a.json", key, "P").typed, "gouraud.I_A"));
 }

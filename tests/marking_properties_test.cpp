@@ -58,7 +58,7 @@ Submission prop_submission(const PropAnswers& answers) {
   s.file = "generated.json";
   for (const PropAnswer& a : answers) {
     s.answers.emplace_back(a.id, a.value);
-    s.typed.emplace_back(a.id, a.typed);
+    s.typed.push_back(typed_from(a.id, a.typed, a.value));
   }
   return s;
 }

@@ -417,7 +417,7 @@ TEST_CASE("a Moodle attempt's part that is no number is marked incorrect, the re
   CHECK(ann.bad[0].where == file + ": row 2, column G \"Response 1\": part 2");
   CHECK(ann.bad[0].why == "not a number: \"n/a\"");
   REQUIRE(ann.typed.size() == 2);
-  CHECK(ann.typed[0].second == std::vector<std::string>{"9.10"});
+  CHECK(ann.typed[0].text(ann.answers[0].second, 0) == "9.10");
   const Report r = marker.mark(ann);
   CHECK(r.score == 2);
   CHECK(r.max == 3);
@@ -435,8 +435,9 @@ TEST_CASE("a Moodle attempt's part that is no number is marked incorrect, the re
   CHECK(dev.answers[0].second.num() == 4470.5);
   CHECK(dev.answers[1].second.num() == Approx(1.5e-3).epsilon(1e-15));
   REQUIRE(dev.typed.size() == 2);
-  CHECK(dev.typed[0].second == std::vector<std::string>{"4470.50"});
-  CHECK(dev.typed[1].second == std::vector<std::string>{"1.5e-3"});
+  CHECK(dev.typed[0].text(dev.answers[0].second, 0) == "4470.50");
+  CHECK(dev.typed[0].texts.empty());  // 4470.5 at 2 places prints it back
+  CHECK(dev.typed[1].texts == std::vector<std::string>{"1.5e-3", "", ""});
   REQUIRE(dev.bad.size() == 1);
   CHECK(dev.bad[0].where == file + ": row 3, column G \"Response 1\": part 3");
   CHECK(dev.bad[0].why == "not a number: \"-\"");

@@ -9,6 +9,7 @@
 #include "derive/solver.h"
 #include "problem/error.h"
 #include "problem/json_reader.h"
+#include "text/numbers.h"
 #include "text/quote.h"
 
 namespace shadestep {
@@ -42,17 +43,39 @@ Value answer_value(ValueKind kind, const nlohmann::json& value, const JsonReader
   return kind == ValueKind::Vector ? Value::vector(v) : Value::colour(v);
 }
 
-// The text of a JSON number as typed: a fraction's or exponent's from the parser's texts,
-// else (a whole number, which reads back as written) its value's.
-// `kept` is the parser's text for it, when it kept one.
-std::string json_number_text(const nlohmann::json& value, std::optional<std::string_view> kept) {
-  if (value.is_number_float()) {
-    if (!kept) return "";
-    // JSON's own form is the plain one but for an exponent's "E" and "+": most need no change.
-    if (kept->size() <= 32 && kept->find_first_of("E+") == std::string_view::npos) return std::string(*kept);
-    return typed_text(*kept);
+// Whether text, typed_text's plain form of a number, is its value printed at its places: a
+// sign, digits (no 0 before another digit) and a fraction, 15 digits at most, which a double
+// keeps.
+bool prints_back(std::string_view text) {
+  size_t i = text.empty() || text[0] != '-' ? 0 : 1, digits = 0;
+  if (i + 1 < text.size() && text[i] == '0' && text[i + 1] >= '0' && text[i + 1] <= '9') return false;
+  for (; i < text.size(); ++i) {
+    if (text[i] >= '0' && text[i] <= '9')
+      ++digits;
+    else if (text[i] != '.')
+      return false;
   }
-  return value.is_number_unsigned() ? std::to_string(value.get<uint64_t>()) : std::to_string(value.get<int64_t>());
+  return digits > 0 && digits <= 15;
+}
+
+// Component c of a JSON answer as typed into t: a fraction's or exponent's from the parser's
+// texts (`kept`), a whole number's from its value. False when it was not kept.
+bool json_typed(const nlohmann::json& value, std::optional<std::string_view> kept, Typed& t, int c) {
+  if (!value.is_number_float()) {  // a whole number reads back as written
+    t.places[static_cast<size_t>(c)] = 0;
+    return true;
+  }
+  if (!kept) return false;
+  if (prints_back(*kept)) {
+    t.places[static_cast<size_t>(c)] = static_cast<signed char>(decimals_written(*kept));
+    return true;
+  }
+  std::string text = typed_text(*kept);
+  if (text.empty()) return false;
+  t.places[static_cast<size_t>(c)] = static_cast<signed char>(std::min(decimals_written(text), 127));
+  t.texts.resize(3);
+  t.texts[static_cast<size_t>(c)] = std::move(text);
+  return true;
 }
 
 }  // namespace
@@ -88,11 +111,30 @@ std::string typed_text(std::string_view text) {
   return i == text.size() ? out : "";
 }
 
-const std::vector<std::string>* typed_of(const TypedNumbers& typed, const std::string& id) {
-  for (const auto& [written, texts] : typed) {
-    if (written == id) return &texts;
+const Typed* typed_of(const TypedNumbers& typed, const std::string& id) {
+  for (const Typed& t : typed) {
+    if (t.id == id) return &t;
   }
   return nullptr;
+}
+
+std::string Typed::text(const Value& v, int c) const {
+  if (!texts.empty() && !texts[static_cast<size_t>(c)].empty()) return texts[static_cast<size_t>(c)];
+  return format_fixed(v[c], places[static_cast<size_t>(c)]);
+}
+
+Typed typed_from(std::string id, const std::vector<std::string>& texts, const Value& v) {
+  Typed t;
+  t.id = std::move(id);
+  for (int c = 0; c < v.size(); ++c) {
+    const std::string& text = texts[static_cast<size_t>(c)];
+    t.places[static_cast<size_t>(c)] = static_cast<signed char>(std::min(decimals_written(text), 127));
+    if (!prints_back(text) || format_fixed(v[c], t.places[static_cast<size_t>(c)]) != text) {
+      t.texts.resize(3);
+      t.texts[static_cast<size_t>(c)] = text;
+    }
+  }
+  return t;
 }
 
 Submission parse_submission(const nlohmann::json& document, const std::string& file, const Derivation& d,
@@ -138,17 +180,19 @@ Submission parse_submission(const nlohmann::json& document, const std::string& f
     const nlohmann::json& value = *value_of[index];
     const Step& step = d.steps()[index];
     s.answers.emplace_back(d.name(step), answer_value(d.value(step).kind, value, answers, *key_of[index]));
-    // As typed: each number's text, when every one was kept.
-    std::vector<std::string> typed;
+    // As typed: each number's places (and text, where they do not print it back), when every one was kept.
+    Typed t;
+    bool kept = true;
     if (value.is_number()) {
-      typed.push_back(json_number_text(value, texts ? texts->find(value) : std::nullopt));
+      kept = json_typed(value, texts ? texts->find(value) : std::nullopt, t, 0);
     } else {
-      typed.reserve(value.size());
-      for (size_t i = 0; i < value.size(); ++i)
-        typed.push_back(json_number_text(value[i], texts ? texts->find(value, i) : std::nullopt));
+      for (size_t i = 0; kept && i < value.size(); ++i)
+        kept = json_typed(value[i], texts ? texts->find(value, i) : std::nullopt, t, static_cast<int>(i));
     }
-    if (std::none_of(typed.begin(), typed.end(), [](const std::string& t) { return t.empty(); }))
-      s.typed.emplace_back(d.name(step), std::move(typed));
+    if (kept) {
+      t.id = d.name(step);
+      s.typed.push_back(std::move(t));
+    }
   }
   return s;
 }

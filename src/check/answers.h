@@ -1,6 +1,7 @@
 // A student's submission: the numbers of their working, by step id.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -25,9 +26,22 @@ struct BadCell {
   std::string why;      // in lower case, what is wrong, quoting it: "not a number: \"n/a\""
 };
 
-// What a student typed for a step, one text a component ("86.00", not 86), in a plain form
-// (typed_text): by the step's canonical id, or a scan-line table's entry.
-using TypedNumbers = std::vector<std::pair<std::string, std::vector<std::string>>>;
+// What a student typed for a step's numbers: each component's decimal places as written,
+// and the texts themselves only where the value at those places would not print them back
+// (an exponent, more digits than a double keeps): "86.00" is kept as 2 places, "1.5e-3" as
+// its text. For the step's canonical id, or a scan-line table's entry.
+struct Typed {
+  std::string id;
+  std::array<signed char, 3> places{};
+  std::vector<std::string> texts;  // empty, or one a component, in typed_text's plain form
+  // Component c as typed, for the value read from it: its text, else v[c] at its places.
+  std::string text(const Value& v, int c) const;
+};
+using TypedNumbers = std::vector<Typed>;
+
+// The Typed of a step whose components were typed as `texts` (typed_text's plain forms, none
+// empty) and read as v.
+Typed typed_from(std::string id, const std::vector<std::string>& texts, const Value& v);
 
 struct Submission {
   std::string file;
@@ -55,8 +69,8 @@ struct Submission {
 // "e"). Empty when text is not one, or longer than 32 characters (its value is shown then).
 std::string typed_text(std::string_view text);
 
-// The text the student typed for the numbers of id, or null when it was not kept.
-const std::vector<std::string>* typed_of(const TypedNumbers& typed, const std::string& id);
+// What the student typed for the numbers of id, or null when it was not kept.
+const Typed* typed_of(const TypedNumbers& typed, const std::string& id);
 
 // Whether v may be a student's number: any finite number, however large or small (1.1e-16
 // where the key is 0 is a student's number, not an attack on the marker). The one rule for

@@ -291,7 +291,7 @@ Submission AnswersTable::submission(size_t r, const Marker& marker) const {
     if (g.bad) continue;
     const std::string& id = g.column->id(d);
     if (std::none_of(g.typed.begin(), g.typed.end(), [](const std::string& t) { return t.empty(); }))
-      s.typed.emplace_back(id, g.typed);
+      s.typed.push_back(typed_from(id, g.typed, g.value));
     if (g.column->kind == Column::Kind::Step) {
       steps.push_back(&g);
     } else if (g.value.is_number()) {

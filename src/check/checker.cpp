@@ -835,12 +835,11 @@ void Marker::spread_answers(Marking& m) const {
   for (size_t i = 0; i < m.all.size(); ++i) {
     Answer& a = m.all[i];
     const std::string& id = m.sub.answers[i].first;
-    const std::vector<std::string>* typed =
-        i < m.sub.typed.size() && m.sub.typed[i].first == id ? &m.sub.typed[i].second : typed_of(m.sub.typed, id);
+    const Typed* typed =
+        i < m.sub.typed.size() && m.sub.typed[i].id == id ? &m.sub.typed[i] : typed_of(m.sub.typed, id);
     for (int c = 0; c < a.value.size(); ++c) {
-      const int places = typed && static_cast<size_t>(c) < typed->size()
-                             ? decimals_written((*typed)[c])
-                             : std::max(decimals_written(format_given(a.value[c])), key_.decimals());
+      const int places = typed ? typed->places[static_cast<size_t>(c)]
+                               : std::max(decimals_written(format_given(a.value[c])), key_.decimals());
       a.spread[c] = half_unit(places);
     }
     if (m.correct[a.q]) take_in_key(a);
@@ -996,8 +995,10 @@ void Marker::add_as_typed(const Submission& sub, bool words, Report& report) con
   if (!words || sub.typed.empty()) return;
   for (Verdict& v : report.verdicts) {
     if (!v.given) continue;
-    const std::vector<std::string>* typed = typed_of(sub.typed, v.id);
-    if (typed && static_cast<int>(typed->size()) == v.given->size()) v.typed = *typed;
+    if (const Typed* typed = typed_of(sub.typed, v.id)) {
+      v.typed.clear();
+      for (int c = 0; c < v.given->size(); ++c) v.typed.push_back(typed->text(*v.given, c));
+    }
   }
 }
 

@@ -309,7 +309,7 @@ Submission MoodleResponses::submission(size_t r, size_t slot, const Marker& mark
     }
     s.answers.emplace_back(key.name(*step), v);
     if (std::none_of(typed.begin(), typed.end(), [](const std::string& t) { return t.empty(); }))
-      s.typed.emplace_back(key.name(*step), std::move(typed));
+      s.typed.push_back(typed_from(key.name(*step), typed, v));
   }
   std::sort(s.answers.begin(), s.answers.end(), [&](const auto& a, const auto& b) {
     return key.index(*key.find_step(a.first)) < key.index(*key.find_step(b.first));
