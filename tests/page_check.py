@@ -49,6 +49,7 @@ class Marks(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
         self.verdicts, self.score, self.error, self.download, self.first_ms = [], None, "", None, None
+        self.box_errors, self.invalid, self.focused, self.values = {}, set(), None, {}
         self._in = None
 
     def handle_starttag(self, tag, attrs):
@@ -66,6 +67,15 @@ class Marks(html.parser.HTMLParser):
             self._in = "error"
         if a.get("id") == "download-answers":
             self.download = a.get("href")
+        if "data-box-error" in a:
+            self._in = ("box", a["data-box-error"])
+            self.box_errors[a["data-box-error"]] = ""
+        if tag == "input" and "data-step" in a:
+            if a.get("aria-invalid") == "true":
+                self.invalid.add(a["data-step"])
+            self.values[a["data-step"]] = a.get("value")
+        if "data-focused" in a:
+            self.focused = a.get("id")
 
     def handle_endtag(self, tag):
         if tag in ("span", "p"):
@@ -74,6 +84,8 @@ class Marks(html.parser.HTMLParser):
     def handle_data(self, data):
         if self._in == "error":
             self.error += data
+        elif isinstance(self._in, tuple):
+            self.box_errors[self._in[1]] += data
 
 
 class BrowserError(Exception):
@@ -180,8 +192,27 @@ WHEN_READY = """new Promise((resolve) => {
 })"""
 
 
-def page_dom(page, answers_text):
-    """The page's DOM, opened in a new tab (#answers= given unless empty), once it is ready."""
+# axe-core (npm), which scripts/setup puts in .cache/npm: run in the page, its violations.
+AXE = os.path.join(source, ".cache", "npm", "node_modules", "axe-core", "axe.min.js")
+AXE_RUN = """axe.run(document, {resultTypes: ["violations"]}).then((r) =>
+  r.violations.filter((v) => v.impact === "serious" || v.impact === "critical")
+    .map((v) => v.id + " (" + v.impact + ", " + v.nodes.length + " nodes): " + v.help))"""
+
+
+# The DOM after a student's actions, with what a DOM leaves out put in: each box's value as
+# its "value", and data-focused on the element with the focus.
+DOM_AFTER = """(() => {
+  if (document.activeElement) document.activeElement.setAttribute("data-focused", "");
+  for (const i of document.querySelectorAll("input[data-step]")) i.setAttribute("value", i.value);
+  return "<!DOCTYPE html>" + document.documentElement.outerHTML;
+})()"""
+
+
+def page_dom(page, answers_text, actions=None, axe=None):
+    """The page's DOM, opened in a new tab (#answers= given unless empty), once it is ready;
+    with actions (JavaScript run then, as a student's typing and clicks), after them. With axe
+    (a list), axe-core's serious and critical violations before and after the actions are
+    added to it."""
     url = "file://" + os.path.abspath(page)
     if answers_text:
         url += "#answers=" + urllib.parse.quote(answers_text, safe="")
@@ -199,6 +230,23 @@ def page_dom(page, answers_text):
         result = browser.call("Runtime.evaluate", evaluate, session, f"{name} to load its checker and mark")
         if "exceptionDetails" in result:
             raise BrowserError(f"{name}: {result['exceptionDetails']}")
+
+        def run_js(expression, what):
+            r = browser.call("Runtime.evaluate", {"expression": expression, "awaitPromise": True, "returnByValue": True},
+                             session, what)
+            if "exceptionDetails" in r:
+                raise BrowserError(f"{name}: {what}: {r['exceptionDetails']}")
+            return r["result"].get("value")
+
+        if axe is not None:
+            with open(AXE, encoding="utf-8") as f:
+                run_js(f.read() + ";0", "loading axe-core")
+            axe.extend(f"{name}, before a check: {v}" for v in run_js(AXE_RUN, "axe-core"))
+        if actions:
+            run_js(actions, "the student's typing")
+            if axe is not None:
+                axe.extend(f"{name}, after a check: {v}" for v in run_js(AXE_RUN, "axe-core"))
+            return run_js(DOM_AFTER, "the DOM")
         return result["result"]["value"]
     finally:
         browser.call("Target.closeTarget", {"targetId": target})
@@ -315,13 +363,53 @@ def cases(problem, page, stem, student):
     if report and not any(v["status"] == "follow-through" for v in report["verdicts"]):
         fail(f"{stem}: no step followed through")
 
-    # A value that is no number.
-    bad = copy.deepcopy(key)
+    # Typed into the boxes and checked, as a student does: a box that holds no number is said
+    # on its own and the rest are marked, as check marks the answers without it; a student's
+    # forms of a number (U+2212, "+", ".5", "4.") are read as they mean.
     first = required[0]
-    bad["answers"][first] = ["4.4.1", 0, 0] if isinstance(bad["answers"][first], list) else "4.4.1"
-    report = compare(f"{stem}: a malformed value", problem, page, stem, bad)
-    if report and "error" not in report:
-        fail(f"{stem}: the malformed value was marked")
+    kinds = {s["id"]: s["kind"] for s in d["steps"]}
+    # A technique's name stands for its result, its last step ("flat": flat.I_P).
+    step_of = {i: i if i in kinds else [s["id"] for s in d["steps"] if s["technique"] == i][-1] for i in required}
+    boxes = {}  # box id -> text typed: the key to 4 places
+    for r in required:
+        v, i = key["answers"][r], step_of[r]
+        if isinstance(v, list):
+            for part, x in zip(("r", "g", "b") if kinds.get(i) == "colour" else ("x", "y", "z"), v):
+                boxes[f"{i}.{part}"] = f"{x:.4f}"
+        else:
+            boxes[i] = f"{v:.4f}"
+    forms = dict(boxes)
+    for box, text in forms.items():
+        if text.startswith("-"):
+            forms[box] = "\u2212" + text[1:]                         # the minus sign
+        elif text.startswith("0."):
+            forms[box] = text[1:]                                     # ".5"
+        else:
+            forms[box] = "+" + text                                   # "+3.86"
+    bad_box = next(b for b in boxes if b == step_of[first] or b.startswith(step_of[first] + "."))
+    for label, typed_boxes, dropped in (("typed in its own forms", forms, None),
+                                        ("a box that is no number beside good ones", dict(boxes, **{bad_box: "4.4.1"}), first),
+                                        ("a number too large", dict(boxes, **{bad_box: "1e400"}), first)):
+        fill = "".join(f"document.getElementById({json.dumps('box-' + b)}).value = {json.dumps(t)};"
+                       for b, t in typed_boxes.items())
+        dom = page_dom(page, "", fill + 'document.getElementById("answers").dispatchEvent(new Event("input"));'
+                       'document.getElementById("check").click(); 0')
+        marks = Marks()
+        marks.feed(dom)
+        answers = {i: key["answers"][i] for i in required if i != dropped}
+        want = check(problem, json.dumps(dict(base, answers=answers)), stem + "-answers.json")
+        # The page shows each verdict at its box, in the order of the boxes.
+        if sorted(marks.verdicts, key=lambda v: v["id"]) != sorted(expected_marks(want), key=lambda v: v["id"]):
+            fail(f"{stem}: {label}: verdicts differ\n page:  {marks.verdicts}\n check: {expected_marks(want)}")
+        said = marks.box_errors.get(bad_box, "")
+        if dropped and not said.startswith("Not a number: type a number such as 4.47" if "4.4.1" in
+                                           typed_boxes[bad_box] else "A number too large to be an answer: 1e400"):
+            fail(f"{stem}: {label}: the box says {said!r}")
+        if not dropped and marks.box_errors:
+            fail(f"{stem}: {label}: boxes refused: {marks.box_errors}")
+        if dropped and (marks.invalid != {bad_box} or marks.focused != "box-" + bad_box):
+            fail(f"{stem}: {label}: aria-invalid on {marks.invalid}, focus on {marks.focused}")
+    print(f"ok: {stem}: typed boxes")
 
 
 def main():
@@ -367,6 +455,42 @@ def main():
             fail(f"no page {page}")
             continue
         cases(os.path.join(variants, n), page, stem, student)
+
+    # What is typed is kept on a reload (per page), until "Clear my answers".
+    rogers_page = os.path.join(work, "rogers-surface.html")
+    typing = ('document.getElementById("box-flat.I_P").value = "3.86";'
+              'document.getElementById("answers").dispatchEvent(new Event("input")); 0')
+    page_dom(rogers_page, "", typing)
+    again = Marks()
+    again.feed(page_dom(rogers_page, "", "0"))
+    if again.values.get("flat.I_P") != "3.86":
+        fail(f"a reload: the boxes hold {again.values}")
+    cleared = Marks()
+    page_dom(rogers_page, "", 'document.getElementById("clear").click(); 0')
+    cleared.feed(page_dom(rogers_page, "", "0"))
+    if any(cleared.values.values()):
+        fail(f"after Clear my answers, a reload: the boxes hold {cleared.values}")
+    print("ok: a reload keeps what was typed, Clear forgets it")
+
+    # Accessibility: axe-core finds no serious or critical violation before or after a check,
+    # on Rogers' page, a colour problem's, a scan-line problem's and a variant's.
+    if not os.path.exists(AXE):
+        fail(f"no axe-core at {AXE}: scripts/setup installs it (npm)")
+    else:
+        found = []
+        check_all = ('for (const i of document.querySelectorAll("input[data-step]")) i.value = "1";'
+                     'document.getElementById("check").click(); 0')
+        for name in ("cyan-lacquer-colour.json", "rogers-scanlines.json"):
+            page = os.path.join(work, name.replace(".json", ".html"))
+            r = run("solve", os.path.join(source, "problems", name), "-o", page)
+            assert r.returncode == 0, r.stderr
+        variant_page = os.path.join(pages, sorted(os.listdir(pages))[0])
+        for page in (rogers_page, os.path.join(work, "cyan-lacquer-colour.html"),
+                     os.path.join(work, "rogers-scanlines.html"), variant_page):
+            page_dom(page, "", check_all, axe=found)
+        for v in found:
+            fail(f"axe-core: {v}")
+        print(f"ok: axe-core, 4 pages before and after a check ({len(found)} serious or critical violations)")
 
     # The worked solution: not in a page by default, shown after a check or at once when asked.
     rogers = os.path.join(source, "problems/rogers-surface.json")

@@ -40,7 +40,7 @@ std::string page_of(const std::string& file, Reveal reveal) {
   if (p.variant) c.student = p.variant->student;
   c.statement = markdown_part(p, d, Part::Statement);
   c.solution = markdown_part(p, d, Part::Solution);
-  if (has_figure(p)) c.figure_svg = figure_svg(figure_layout(p));
+  if (has_figure(p)) c.figure_svg = figure_svg(figure_layout(p)), c.figure_alt = figure_description(p);
   return render_page(c);
 }
 

@@ -27,6 +27,7 @@ struct PageContent {
   std::string statement;     // Markdown (solve --part statement)
   std::string solution;      // Markdown (solve --part solution); not embedded with Reveal::Never
   std::string figure_svg;    // empty for none
+  std::string figure_alt;    // what the figure shows, in words (figure_description), for a screen reader
   Reveal reveal = Reveal::Never;
 };
 

@@ -82,7 +82,7 @@
     const figure = document.createElement("figure");
     figure.innerHTML = data.figure.replace(/^<\?xml[^>]*>\s*/, "");
     const svg = figure.querySelector("svg");
-    if (svg) { svg.setAttribute("role", "img"); svg.setAttribute("aria-label", "The figure of the problem"); }
+    if (svg) { svg.setAttribute("role", "img"); svg.setAttribute("aria-label", data.figure_alt || "The figure of the problem"); }
     const given = $("statement").querySelector("h2");
     $("statement").insertBefore(figure, given);
   }
@@ -124,7 +124,6 @@
       input.setAttribute("aria-label", step.id + (part ? ", " + componentNames[part] : "") + ": " + step.title);
       label.htmlFor = input.id;
       label.textContent = part ? part : "value";
-      label.setAttribute("aria-hidden", "true");
       label.appendChild(input);
       row.appendChild(label);
     }
@@ -132,34 +131,64 @@
     return fieldset;
   }
 
-  // A typed number as JSON: a JSON number as it is, anything else as the text written, which
-  // the checker reads as a written number or says what is wrong with it.
-  function typed(text) {
-    const t = text.trim();
-    return /^-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?$/.test(t) ? Number(t) : t;
-  }
-  // The answers file of what is typed: {"student", "answers"} in the derivation's order.
-  function currentAnswers() {
-    const answers = {};
-    for (const step of steps) {
-      const parts = components[step.kind];
-      if (parts) {
-        const values = parts.map((p) => $("box-" + step.id + "." + p).value);
-        if (values.every((v) => v.trim() === "")) continue;
-        answers[step.id] = values.map((v) => (v.trim() === "" ? null : typed(v)));
-      } else {
-        const v = $("box-" + step.id).value;
-        if (v.trim() !== "") answers[step.id] = typed(v);
-      }
+  // What a box holds, read as a student writes a number: "−" (U+2212) as "-", "+3.86", ".5",
+  // "4." and "04.47" as they mean. {text}: the number as JSON writes it, at the places typed
+  // (4.50 stands for what rounds to it, not 4.5); {error}: in words, for the box; {}: blank.
+  function readBox(raw) {
+    const t = raw.trim().replace(/\u2212/g, "-");
+    if (t === "") return {};
+    const m = /^([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?$/.exec(t);
+    if (!m || (m[2] === "" && !m[3])) {
+      return { error: "Not a number: type a number such as 4.47, with a point for the decimals and a minus sign where it is negative." };
     }
-    const file = {};
-    if (student) file.student = student;
-    file.answers = answers;
-    return file;
+    const text = (m[1] === "-" ? "-" : "") + (m[2].replace(/^0+(?=[0-9])/, "") || "0") + (m[3] ? "." + m[3] : "") +
+      (m[4] !== undefined ? "e" + m[4] : "");
+    if (!isFinite(Number(text))) return { error: "A number too large to be an answer: " + t + "." };
+    return { text: text };
+  }
+  // The boxes' answers, in the derivation's order, of the steps shown: [id, JSON text], and
+  // the boxes that hold no number, {box id: words}.
+  function readAnswers() {
+    const answers = [], errors = {};
+    for (const step of steps) {
+      const box = document.querySelector("[data-step-box=\"" + CSS.escape(step.id) + "\"]");
+      if (!box || box.hidden) continue;  // only what the student can see is marked
+      const parts = components[step.kind];
+      const ids = parts ? parts.map((p) => step.id + "." + p) : [step.id];
+      const read = ids.map((id) => readBox($("box-" + id).value));
+      read.forEach((r, k) => { if (r.error) errors[ids[k]] = r.error; });
+      if (read.every((r) => r.text === undefined) || read.some((r) => r.error)) continue;
+      answers.push([step.id, parts ? "[" + read.map((r) => (r.text === undefined ? "null" : r.text)).join(", ") + "]" : read[0].text]);
+    }
+    return { answers: answers, errors: errors };
+  }
+  // The answers file of what is typed, {"student", "answers"}, its numbers as typed.
+  function answersText(read) {
+    const head = student ? "{\"student\": " + JSON.stringify(student) + ", " : "{";
+    return head + "\"answers\": {" + read.answers.map(([id, v]) => JSON.stringify(id) + ": " + v).join(", ") + "}}";
+  }
+  // What is typed is kept in the browser, per page (a variant's page is its own), until cleared.
+  const storeKey = "shadestep:" + data.stem + ":" + (data.student || "");
+  function saveTyped() {
+    const typedNow = {};
+    for (const input of document.querySelectorAll("input[data-step]")) if (input.value !== "") typedNow[input.dataset.step] = input.value;
+    try { localStorage.setItem(storeKey, JSON.stringify(typedNow)); } catch (e) { /* storage refused: nothing kept */ }
+  }
+  function restoreTyped() {
+    let kept = null;
+    try { kept = JSON.parse(localStorage.getItem(storeKey) || "null"); } catch (e) { kept = null; }
+    if (!kept || typeof kept !== "object") return;
+    for (const [id, value] of Object.entries(kept)) {
+      const input = $("box-" + id);
+      if (!input || typeof value !== "string") continue;
+      input.value = value;
+      const box = input.closest("fieldset");
+      if (box && box.classList.contains("optional")) { $("every-step").checked = true; showEveryStep(); }
+    }
   }
   function updateDownload() {
     const link = $("download-answers");
-    link.href = "data:application/json," + encodeURIComponent(JSON.stringify(currentAnswers(), null, 2) + "\n");
+    link.href = "data:application/json," + encodeURIComponent(answersText(readAnswers()) + "\n");
     link.download = data.stem + "-answers.json";
   }
   function fill(answers) {
@@ -175,10 +204,15 @@
   }
   function showEveryStep() {
     for (const f of document.querySelectorAll("fieldset.optional")) f.hidden = !$("every-step").checked;
+    clearMarks();  // a verdict may cite a box no longer shown: check again
   }
 
   function clearMarks() {
-    for (const e of document.querySelectorAll("[data-verdict]")) e.remove();
+    for (const e of document.querySelectorAll("[data-verdict], [data-box-error]")) e.remove();
+    for (const input of document.querySelectorAll("input[data-step]")) {
+      input.removeAttribute("aria-invalid");
+      input.removeAttribute("aria-describedby");
+    }
     $("error").textContent = "";
     $("unknown").innerHTML = "";
     $("score").textContent = "";
@@ -186,11 +220,30 @@
     $("score").removeAttribute("data-max");
   }
   const statusWords = { correct: "Correct", "follow-through": "Follow-through", incorrect: "Incorrect", "unknown-step": "Not a step", missing: "Missing" };
-  function show(report) {
+  // Links a box to what is said of it, for a screen reader, and marks it wrong when it is.
+  function describe(input, id, invalid) {
+    const by = (input.getAttribute("aria-describedby") || "").split(" ").filter((x) => x);
+    if (!by.includes(id)) by.push(id);
+    input.setAttribute("aria-describedby", by.join(" "));
+    if (invalid) input.setAttribute("aria-invalid", "true");
+  }
+  function inputsOf(stepId) {
+    return Array.from(document.querySelectorAll("input[data-step]")).filter((i) => i.dataset.step === stepId || i.dataset.step.startsWith(stepId + "."));
+  }
+  function show(report, boxErrors) {
     clearMarks();
     if (report.error) {
       $("error").textContent = report.error;
       return;
+    }
+    for (const [boxId, words] of Object.entries(boxErrors || {})) {
+      const input = $("box-" + boxId);
+      const p = document.createElement("p");
+      p.dataset.boxError = boxId;
+      p.id = "box-error-" + boxId;
+      p.textContent = words;
+      input.closest("fieldset").appendChild(p);
+      describe(input, p.id, true);
     }
     for (const v of report.verdicts) {
       const div = document.createElement("div");
@@ -203,9 +256,12 @@
       const message = div.querySelector(".message");
       message.dataset.message = v.message;  // check's words; $…$ in them typeset
       message.innerHTML = inline(v.message);
+      div.id = "verdict-" + v.id;
       const box = document.querySelector("[data-step-box=\"" + CSS.escape(v.id) + "\"]");
-      if (box && v.status !== "unknown-step") box.appendChild(div);
-      else $("unknown").appendChild(div);
+      if (box && v.status !== "unknown-step") {
+        box.appendChild(div);
+        for (const input of inputsOf(v.id)) describe(input, div.id, v.status === "incorrect");
+      } else $("unknown").appendChild(div);
     }
     const score = $("score");
     score.dataset.score = report.score;
@@ -213,13 +269,41 @@
     score.textContent = "Score: " + report.score + " of " + report.max;
     if (data.solution && data.reveal === "after-check") solution.hidden = false;
   }
+  // After a check, the first box that holds no number, else the score, has the focus.
+  function focusAfterCheck() {
+    const said = document.querySelector("[data-box-error]");
+    (said ? $("box-" + said.dataset.boxError) : $("score")).focus();
+  }
 
   let checker = null;
-  function mark(text) {
-    show(JSON.parse(checker.ccall("shadestep_mark", "string", ["string", "string"], [text, data.stem + "-answers.json"])));
+  function mark(text, boxErrors) {
+    show(JSON.parse(checker.ccall("shadestep_mark", "string", ["string", "string"], [text, data.stem + "-answers.json"])), boxErrors);
     if (!document.body.dataset.firstCheckMs) document.body.dataset.firstCheckMs = (performance.now() - started).toFixed(1);
   }
 
+  // Check does nothing until the checker is ready (it is disabled till then), never a reload.
+  $("answers").addEventListener("submit", (event) => {
+    event.preventDefault();
+    if (!checker) return;
+    const read = readAnswers();
+    mark(answersText(read), read.errors);
+    focusAfterCheck();
+  });
+  $("clear").addEventListener("click", () => {
+    for (const input of document.querySelectorAll("input[data-step]")) input.value = "";
+    try { localStorage.removeItem(storeKey); } catch (e) { /* nothing kept */ }
+    clearMarks();
+    updateDownload();
+  });
+  const unavailable = (why) => {
+    $("loading").textContent = "This page cannot mark your answers here: " + why +
+      " Open it in a current browser (Firefox, Chrome, Safari or Edge), or check your answers with shadestep check.";
+  };
+  if (typeof WebAssembly !== "object") {
+    unavailable("this browser runs no WebAssembly, which the checker is written in.");
+    document.body.dataset.ready = "true";
+    return;
+  }
   ShadestepChecker().then((module) => {
     checker = module;
     const loaded = JSON.parse(checker.ccall("shadestep_load", "string", ["string", "string"], [data.problem, data.file]));
@@ -230,12 +314,9 @@
     const boxes = $("boxes");
     for (const step of steps) boxes.appendChild(boxesFor(step));
     $("every-step").addEventListener("change", showEveryStep);
-    $("answers").addEventListener("input", updateDownload);
-    $("answers").addEventListener("submit", (event) => {
-      event.preventDefault();
-      mark(JSON.stringify(currentAnswers()));
-    });
+    $("answers").addEventListener("input", () => { saveTyped(); updateDownload(); });
     const hash = /^#answers=(.*)$/s.exec(location.hash);
+    if (!hash) restoreTyped();
     if (hash) {
       // The answers file as it was given, marked as `check` marks that file; its numbers fill the boxes.
       let text = "";
@@ -250,8 +331,12 @@
       mark(text);
     }
     updateDownload();
+    $("check").disabled = false;
     // The page's signal that it is ready: the checker is loaded and any #answers= is marked.
     // tests/page_check.py waits for it (a MutationObserver), so no timing is guessed.
+    document.body.dataset.ready = "true";
+  }).catch((e) => {
+    unavailable("the checker did not load (" + e + ").");
     document.body.dataset.ready = "true";
   });
 })();
