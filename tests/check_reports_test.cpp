@@ -207,3 +207,33 @@ TEST_CASE("a report shows values as typed, each verdict's marks and the student'
   CHECK(csv.out.find("| Flat: intensity at P, $I_{P}$ | $3.860$ |") != std::string::npos);
   CHECK(csv.out.find("| Gouraud: intensity at P, $I_{P}$ | $4.470$ |") != std::string::npos);
 }
+
+// Issue 30: a report for a student before the answers are out (--hide-expected, and the
+// self-check page's checker) says what kind of thing is wrong and never a value of the key:
+// Rogers' key is flat 3.86, Gouraud 4.47, Phong 4.49 (the notes' example).
+TEST_CASE("check --hide-expected tells what is wrong without the key's values", "[check][reports]") {
+  TempDir dir;
+  // Flat with the ambient term I_a k_a = 0.15 left out (3.71), Gouraud wrong for no named
+  // reason (4.60), Phong left out.
+  const std::string sub = dir.write("s.json", R"({"answers": {"flat": 3.71, "gouraud": 4.60}})");
+  const CliResult md = run({"check", kRogers, sub, "--hide-expected"});
+  CHECK(md.status == 1);
+  CHECK(md.out.find("3.86") == std::string::npos);
+  CHECK(md.out.find("4.47") == std::string::npos);
+  CHECK(md.out.find("4.49") == std::string::npos);
+  CHECK(md.out.find("The step as the solution works it") == std::string::npos);
+  CHECK(md.out.find("You left out the ambient term $I_a k_a = 0.15$. Worked that way, $I_{P} = 3.71$.\n") !=
+        std::string::npos);
+  // No mistake explains 4.60: the step's inputs, by their symbols.
+  CHECK(md.out.find("Not right. It is worked from $I_{Q}$ and $I_{R}$, with the problem's data: check those first, "
+                    "then how the step puts them together.") != std::string::npos);
+  const auto j = nlohmann::json::parse(run({"check", kRogers, sub, "--hide-expected", "--format", "json"}).out);
+  CHECK(j["hints"] == true);
+  CHECK(j["score"] == 0);
+  for (const auto& v : j["verdicts"]) {
+    CHECK(v["expected"].is_null());
+    CHECK(v["accepted"].is_null());
+  }
+  // Without it, the same report gives the key.
+  CHECK(run({"check", kRogers, sub}).out.find("the right value is 3.86.") != std::string::npos);
+}

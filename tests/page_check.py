@@ -259,10 +259,11 @@ def open_page(page, answers_text):
 
 
 def check(problem, answers_text, name):
-    """check --format json on the answers (as the file name the page gives its checker)."""
+    """check --format json --hide-expected on the answers (as the file name the page gives its
+    checker): the page's verdicts are hints, the key's values shown by its own rule."""
     with open(os.path.join(work, name), "w") as f:
         f.write(answers_text)
-    r = run("check", os.path.abspath(problem), name, "--format", "json", cwd=work)
+    r = run("check", os.path.abspath(problem), name, "--format", "json", "--hide-expected", cwd=work)
     if r.returncode == 2:
         return {"error": r.stderr.strip()}
     return json.loads(r.stdout)
@@ -455,6 +456,30 @@ def main():
             fail(f"no page {page}")
             continue
         cases(os.path.join(variants, n), page, stem, student)
+
+    # Hints before answers: a wrong value's verdict gives no value of the key; the right value
+    # is shown after 3 checks with the box wrong (the default), on request, or never.
+    rogers = os.path.join(source, "problems/rogers-surface.json")
+    key_flat = next(s["shown"] for s in derivation(rogers)["steps"] if s["id"] == "flat.I_P")
+    wrong = ('document.getElementById("box-flat.I_P").value = "3.71";'  # the ambient term left out
+             'document.getElementById("answers").dispatchEvent(new Event("input"));')
+    click = 'document.getElementById("check").click();'
+    for rule, checks, shown in (("after:3", 1, False), ("after:3", 3, True), ("never", 5, False),
+                                ("on-request", 1, True)):
+        page = os.path.join(work, f"answers-{rule.replace(':', '-')}.html")
+        r = run("solve", rogers, "-o", page, "--answers", rule)
+        assert r.returncode == 0, r.stderr
+        extra = 'document.querySelector(".answer button").click();' if rule == "on-request" else ""
+        dom = page_dom(page, "", 'document.getElementById("clear").click();' + wrong + click * checks + extra + "0")
+        start = dom.find('data-verdict="flat.I_P"')
+        verdict = dom[start:dom.find("</fieldset>", start)]
+        has = "The right value:" in verdict and key_flat in verdict
+        if start < 0 or has != shown or ("Expected" in verdict) or ("the right value is" in verdict):
+            fail(f"--answers {rule}, {checks} checks: the right value {'shown' if has else 'not shown'}: {verdict[:600]}")
+        print(f"ok: --answers {rule} after {checks} checks")
+    r = run("solve", rogers, "--answers", "after:0", "-o", os.path.join(work, "x.html"))
+    if r.returncode != 2 or "--answers: expected never, on-request or after:N" not in r.stderr:
+        fail(f"--answers after:0: {r.returncode} {r.stderr!r}")
 
     # What is typed is kept on a reload (per page), until "Clear my answers".
     rogers_page = os.path.join(work, "rogers-surface.html")

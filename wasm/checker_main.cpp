@@ -50,14 +50,18 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_load(const char* problem_text, const 
   }
 }
 
-// Marks an answers file's text (named `file`) against the loaded problem: check_json's
-// report ("shadestep-check/1"), or {"error"}.
+// Marks an answers file's text (named `file`) against the loaded problem, as `check
+// --hide-expected` does (Detail::Hints: the page shows the key's values by its own rule),
+// each number standing for what rounds to it at the places typed: check_json's report
+// ("shadestep-check/1"), or {"error"}.
 EMSCRIPTEN_KEEPALIVE const char* shadestep_mark(const char* answers_text, const char* file) {
   try {
     if (!marker) return give({{"error", "no problem is loaded"}});
-    const shadestep::Submission submission = shadestep::parse_submission(
-        shadestep::parse_json_text(answers_text, file), file, marker->key(), marker->problem().point.name);
-    return give(shadestep::check_json(*marker, marker->mark(submission)));
+    shadestep::JsonNumberTexts texts;
+    const nlohmann::json document = shadestep::parse_json_text(answers_text, file, &texts);
+    const shadestep::Submission submission =
+        shadestep::parse_submission(document, file, marker->key(), marker->problem().point.name, &texts);
+    return give(shadestep::check_json(*marker, marker->mark(submission, shadestep::Detail::Hints)));
   } catch (const std::exception& e) {
     return fail(e);
   }

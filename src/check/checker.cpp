@@ -531,7 +531,7 @@ Ranges Marker::all_ranges(const Worked& w) const {
   return out;
 }
 
-std::string Marker::mistake_message(const Worked& w, const std::string& id) const {
+std::string Marker::mistake_message(const Worked& w, const std::string& id, bool hints) const {
   const QuantityId wrong = *w.d().find(id);
   const Value& right = key_.quantity(*key_.find(id)).value;
   // At the problem's places, or more where the two would print alike (never "3.42; … is 3.42"),
@@ -539,10 +539,12 @@ std::string Marker::mistake_message(const Worked& w, const std::string& id) cons
   int places = key_.decimals();
   while (places <= 12 && key_.display(w.value(wrong), places) == key_.display(right, places)) ++places;
   if (places > 12) places = key_.decimals();
-  const std::string worked =
-      fmt::format("Worked that way, {}{}; the right value is {}.",
+  const std::string that_way =
+      fmt::format("Worked that way, {}{}",
                   math(key_.quantity(*key_.find(id)).symbol + " = " + key_.display(w.value(wrong), places)),
-                  mistake_reach(w, id, w.value(wrong)), as_math(key_, right, places));
+                  mistake_reach(w, id, w.value(wrong)));
+  const std::string worked =
+      hints ? that_way + "." : fmt::format("{}; the right value is {}.", that_way, as_math(key_, right, places));
   if (w.also == Mistake::None) return explain_mistake(w.mistake, key_, w.d(), wrong, &w.main.n.carried) + " " + worked;
   return fmt::format("You made two mistakes together: you {}, and you {}. {}", mistake_summary(w.mistake),
                      mistake_summary(w.also), worked);
@@ -633,7 +635,8 @@ const char* const kChannels[] = {"red", "green", "blue"};
 
 // " The blue channel is off, by −0.063.": which channels of a colour lie outside their
 // accepted range, and by how much the student's differ from the key's.
-std::string channels_off(const Derivation& key, const Value& given, const Value& expected, const IntervalValue& r) {
+std::string channels_off(const Derivation& key, const Value& given, const Value& expected, const IntervalValue& r,
+                         bool hints) {
   if (given.kind != ValueKind::Colour) return "";
   std::vector<std::string> names, by;
   for (int i = 0; i < 3; ++i) {
@@ -645,6 +648,9 @@ std::string channels_off(const Derivation& key, const Value& given, const Value&
     by.push_back(format_fixed(diff, places));
   }
   if (names.empty()) return "";
+  if (hints)
+    return fmt::format(" The {} channel{} {} off.", and_list(names), names.size() == 1 ? "" : "s",
+                       names.size() == 1 ? "is" : "are");
   return fmt::format(" The {} channel{} {} off, by {}.", and_list(names), names.size() == 1 ? "" : "s",
                      names.size() == 1 ? "is" : "are", and_list(by));
 }
@@ -657,6 +663,7 @@ std::string channels_off(const Derivation& key, const Value& given, const Value&
 struct Marker::Marking {
   const Submission& sub;
   bool words;
+  bool hints;                        // Detail::Hints: words that give no value of the key
   Bound all;                         // in derivation order
   std::vector<const Value*> answer;  // by the key's QuantityId
   std::vector<char> correct;  // by the key's QuantityId: an answer marked correct (they are marked in derivation order)
@@ -784,11 +791,11 @@ void Marker::charge(Marking& m, const std::string& id, Verdict& v) const {
 }
 
 // What a student whose step was not explained, or was explained by a mistake, is told.
-std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Worked* named,
-                                      const Worked* from_theirs) const {
+std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Worked* named, const Worked* from_theirs,
+                                      bool hints) const {
   const std::string& id = v.id;
   if (named) {
-    std::string message = mistake_message(*named, id);
+    std::string message = mistake_message(*named, id, hints);
     if (v.repeats.empty()) return message;
     const StepId& there = key_.quantity(*key_.find(v.repeats)).id;
     const bool same_technique = there.technique == key_.quantity(q).id.technique;
@@ -805,9 +812,25 @@ std::string Marker::incorrect_message(const Verdict& v, QuantityId q, const Work
   const auto own = from_theirs ? from_theirs->d().find(id) : std::nullopt;
   const bool had_earlier =
       own && from_theirs->d().step_of(*own) && !worked_from(from_theirs->d(), from_theirs->main.n, *own).empty();
-  return fmt::format("Expected {}{}.", equals(key_, id, *v.expected),
-                     had_earlier ? ", and it does not follow from your earlier answers either" : "") +
-         channels_off(key_, *v.given, *v.expected, *v.accepted);
+  const std::string either = had_earlier ? ", and it does not follow from your earlier answers either" : "";
+  if (hints) {                        // which quantities to look at, not the value
+    std::vector<std::string> inputs;  // the earlier steps it reads (the problem's data aside)
+    bool data = false;
+    for (const QuantityId r : key_.reads(q)) {
+      if (key_.step_of(r))
+        inputs.push_back(math(key_.quantity(r).symbol));
+      else
+        data = true;
+    }
+    const std::string look =
+        inputs.empty() ? " It is worked from the problem's data alone: check the numbers you put in."
+                       : fmt::format(" It is worked from {}{}: check {} first, then how the step puts them together.",
+                                     and_list(inputs), data ? ", with the problem's data" : "",
+                                     inputs.size() == 1 ? "that" : "those");
+    return "Not right" + either + "." + look + channels_off(key_, *v.given, *v.expected, *v.accepted, true);
+  }
+  return fmt::format("Expected {}{}.", equals(key_, id, *v.expected), either) +
+         channels_off(key_, *v.given, *v.expected, *v.accepted, false);
 }
 
 // Answer i is marked correct. What it stands for then takes in the key's own value, exact and
@@ -904,9 +927,12 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
                                     "unrounded, the key gives {}).",
                                     and_list(shown), used.size() == 1 ? "which is" : "all",
                                     used.size() == 1 ? "it" : "them", as_math(key_, *v.expected))
-                              : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                                            as_math(key_, *v.expected), and_list(shown),
-                                            used.size() == 1 ? "gives" : "give", equals(key_, id, w.value(own)));
+                  : m.hints ? fmt::format("It follows correctly from your {}, which {} {}: look at {} first.",
+                                          and_list(shown), used.size() == 1 ? "gives" : "give",
+                                          equals(key_, id, w.value(own)), used.size() == 1 ? "that" : "those")
+                            : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
+                                          as_math(key_, *v.expected), and_list(shown),
+                                          used.size() == 1 ? "gives" : "give", equals(key_, id, w.value(own)));
     }
     return;
   }
@@ -917,13 +943,13 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
     if (named->also != Mistake::None) v.also = named->also;
     charge(m, id, v);
   }
-  if (m.words) v.message = incorrect_message(v, q, named, from_theirs);
+  if (m.words) v.message = incorrect_message(v, q, named, from_theirs, m.hints);
 }
 
 // A row of the scan-line table: right or wrong against the table alone. Nothing when the
 // id is no entry of the table.
 bool Marker::mark_table_entry(const Submission& sub, const std::pair<std::string, nlohmann::json>& entry, bool words,
-                              Report& report) const {
+                              bool hints, Report& report) const {
   const auto row = std::lower_bound(table_.begin(), table_.end(), entry.first,
                                     [](const TableEntry& e, const std::string& id) { return e.id < id; });
   if (row == table_.end() || row->id != entry.first) return false;
@@ -934,10 +960,11 @@ bool Marker::mark_table_entry(const Submission& sub, const std::pair<std::string
   v.accepted = row->accepted;
   v.status = within(*v.given, row->accepted) ? Status::Correct : Status::Incorrect;
   if (words) {
-    v.message = v.status == Status::Correct
-                    ? "Correct."
-                    : fmt::format("Expected {} in the scan-line table.", math(key_.display(row->value))) +
-                          channels_off(key_, *v.given, row->value, row->accepted);
+    v.message = v.status == Status::Correct ? "Correct."
+                : hints ? "Not right: work this entry of the scan-line table again from the one before it." +
+                              channels_off(key_, *v.given, row->value, row->accepted, true)
+                        : fmt::format("Expected {} in the scan-line table.", math(key_.display(row->value))) +
+                              channels_off(key_, *v.given, row->value, row->accepted, false);
   }
   return true;
 }
@@ -1004,7 +1031,8 @@ void Marker::add_as_typed(const Submission& sub, bool words, Report& report) con
 
 Report Marker::mark(const Submission& sub, Detail detail) const {
   Marking m{sub,
-            detail == Detail::Report,
+            detail != Detail::Gradebook,
+            detail == Detail::Hints,
             {},
             std::vector<const Value*>(key_.quantities().size(), nullptr),
             std::vector<char>(key_.quantities().size(), 0),
@@ -1035,7 +1063,7 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
 
   std::vector<const std::pair<std::string, nlohmann::json>*> unknown;
   for (const auto& entry : sub.unknown) {
-    if (!mark_table_entry(sub, entry, m.words, report)) unknown.push_back(&entry);
+    if (!mark_table_entry(sub, entry, m.words, m.hints, report)) unknown.push_back(&entry);
   }
   mark_bad_cells(sub, m.words, report);
 
@@ -1086,6 +1114,10 @@ Report Marker::mark(const Submission& sub, Detail detail) const {
     }
   }
   add_as_typed(sub, m.words, report);
+  if (m.hints) {  // what the key gives is not the student's to see yet
+    report.hints = true;
+    for (Verdict& v : report.verdicts) v.expected.reset(), v.accepted.reset();
+  }
   return report;
 }
 

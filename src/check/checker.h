@@ -41,10 +41,13 @@ enum class Status { Correct, FollowThrough, Incorrect, UnknownStep, Missing };
 const std::string& status_name(Status s);
 
 // What a mark is for: a report, which prints each verdict's words (its message, and the
-// answers a follow-through was worked from), or a gradebook, which prints only statuses and
-// scores, so that a verdict's words are not built for it. The verdicts, named mistakes,
-// ranges, marks and credit are the same.
-enum class Detail : unsigned char { Report, Gradebook };
+// answers a follow-through was worked from); a report of hints, for a student before the
+// answers are out, whose words give no value of the key (a wrong value is told what kind of
+// thing is wrong: the mistake, or the quantities the step is worked from) and which holds no
+// expected value or accepted range; or a gradebook, which prints only statuses and scores, so
+// that a verdict's words are not built for it. The verdicts, named mistakes, marks and credit
+// are the same.
+enum class Detail : unsigned char { Report, Hints, Gradebook };
 
 // How many objects of type T this thread holds, and the most it held at once since
 // reset_peak(): a member of each. A gradebook keeps no submission's verdicts once its row is
@@ -90,6 +93,7 @@ struct Report {
   std::string file, student;  // student: from the file, else empty
   std::string student_name;   // the submission's, else the variant's when it is this student's; else empty
   std::vector<BadCell> bad;   // the submission's cells that hold no number, each an incorrect verdict
+  bool hints = false;         // marked for Detail::Hints: no value of the key in it
   // The steps handed in in derivation order, then the scan-line table's entries, then the
   // steps of cells that hold no number, then missing ones, then unknown.
   std::vector<Verdict> verdicts;
@@ -266,7 +270,8 @@ class Marker {
   std::optional<IntervalValue> range(const Worked& w, const std::string& id) const;
   Ranges all_ranges(const Worked& w) const;
   // What a student whose value of step id is w's is told: the mistake and the right value.
-  std::string mistake_message(const Worked& w, const std::string& id) const;
+  // With hints, without the right value.
+  std::string mistake_message(const Worked& w, const std::string& id, bool hints = false) const;
   // Beside the value w works out for step id, the range within which the mistake is named,
   // when it reaches far from that value ("" else): see mistake_reach in checker.cpp.
   std::string mistake_reach(const Worked& w, const std::string& id, const Value& value) const;
@@ -294,9 +299,10 @@ class Marker {
   const Worked* name_mistake(Marking& m, QuantityId q, const std::string& id, const Value& given) const;
   // repeated_mistake: whether the mistakes named in v lose the marks of step `id`.
   void charge(Marking& m, const std::string& id, Verdict& v) const;
-  std::string incorrect_message(const Verdict& v, QuantityId q, const Worked* named, const Worked* from_theirs) const;
+  std::string incorrect_message(const Verdict& v, QuantityId q, const Worked* named, const Worked* from_theirs,
+                                bool hints) const;
   bool mark_table_entry(const Submission& sub, const std::pair<std::string, nlohmann::json>& entry, bool words,
-                        Report& report) const;
+                        bool hints, Report& report) const;
   // Each step (or table entry) a cell that holds no number was given for: incorrect, its
   // marks lost, and no value for any other step to be worked from.
   void mark_bad_cells(const Submission& sub, bool words, Report& report) const;

@@ -122,7 +122,8 @@ std::string check_markdown(const Marker& marker, const Report& report) {
       (marker.rules().repeated_once ? "A mistake repeated at a later step costs marks once (`repeated_mistake: once`)."
                                     : "A mistake costs marks at every step it is made (`repeated_mistake: every`).") +
       "\n\n";
-  for (const auto& ill : marker.ill_conditioned()) {
+  // The lecturer's notes on the tolerance give the key's values: not in a report of hints.
+  for (const auto& ill : report.hints ? std::vector<IllConditioned>() : marker.ill_conditioned()) {
     const Step* step = key.find_step(ill.id);
     const int places = marker.rules().tolerance.digits;
     out += "**Note:** at " + std::to_string(places) + " decimal place" + (places == 1 ? "" : "s") +
@@ -163,7 +164,7 @@ std::string check_markdown(const Marker& marker, const Report& report) {
     if (v.status == Status::Correct) continue;
     out += "\n## " + words(marker, v) + ": " + status_name(v.status) + "\n\n" + md(v.message) + "\n";
     const Step* step = key.find_step(v.id);
-    if (!step) continue;
+    if (!step || report.hints) continue;  // the solution's numbers are the key's
     out += "\nThe step as the solution works it:\n\n> " + md(step->title) + "\n>\n> $$" + equation_latex(key, *step) +
            "$$\n";
     for (const auto& r : step->remarks) out += ">\n> " + md(r) + "\n";
@@ -201,7 +202,7 @@ nlohmann::json check_json(const Marker& marker, const Report& report) {
     verdicts.push_back(j);
   }
   nlohmann::json ill_conditioned = nlohmann::json::array();
-  for (const auto& ill : marker.ill_conditioned()) {
+  for (const auto& ill : report.hints ? std::vector<IllConditioned>() : marker.ill_conditioned()) {
     ill_conditioned.push_back({{"id", ill.id},
                                {"accepted", {ill.accepted[0].lo, ill.accepted[0].hi}},
                                {"decimals", ill.decimals ? nlohmann::json(*ill.decimals) : nlohmann::json()}});
@@ -215,16 +216,18 @@ nlohmann::json check_json(const Marker& marker, const Report& report) {
                           {"mistakes", codes},
                           {"decimals", in.decimals ? nlohmann::json(*in.decimals) : nlohmann::json()}});
   }
-  return {{"format", "shadestep-check/1"},
-          {"student", report.student.empty() ? nlohmann::json() : nlohmann::json(report.student)},
-          {"file", report.file},
-          {"tolerance", marker.rules().tolerance.spec()},
-          {"repeated_mistake", marker.rules().repeated_once ? "once" : "every"},
-          {"ill_conditioned", ill_conditioned},
-          {"indistinct", indistinct},
-          {"score", report.score},
-          {"max", report.max},
-          {"verdicts", verdicts}};
+  nlohmann::json out{{"format", "shadestep-check/1"},
+                     {"student", report.student.empty() ? nlohmann::json() : nlohmann::json(report.student)},
+                     {"file", report.file},
+                     {"tolerance", marker.rules().tolerance.spec()},
+                     {"repeated_mistake", marker.rules().repeated_once ? "once" : "every"},
+                     {"ill_conditioned", ill_conditioned},
+                     {"indistinct", indistinct},
+                     {"score", report.score},
+                     {"max", report.max},
+                     {"verdicts", verdicts}};
+  if (report.hints) out["hints"] = true;  // Detail::Hints: no expected values, no ranges
+  return out;
 }
 
 namespace {

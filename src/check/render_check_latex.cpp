@@ -49,7 +49,7 @@ std::string check_latex(const Marker& marker, const Report& report) {
          score_text(report.score) + " out of " + score_text(report.max) + "}. Tolerance \\texttt{" +
          latex_escape_text(marker.rules().tolerance.spec()) +
          "}: " + latex_escape_text(marker.rules().tolerance.describe()) + ". " + rule_sentence(marker) + "\n\n";
-  for (const auto& ill : marker.ill_conditioned()) {
+  for (const auto& ill : report.hints ? std::vector<IllConditioned>() : marker.ill_conditioned()) {
     const Step* step = key.find_step(ill.id);
     const int places = marker.rules().tolerance.digits;
     out += "\\textbf{Note:} at " + std::to_string(places) + " decimal place" + (places == 1 ? "" : "s") +
@@ -82,7 +82,7 @@ std::string check_latex(const Marker& marker, const Report& report) {
     out += "\n\\subsection*{" + tex_words(marker, v.id) + ": " + latex_escape_text(status_name(v.status)) + "}\n\n" +
            tex(v.message) + "\n";
     const Step* step = key.find_step(v.id);
-    if (!step) continue;
+    if (!step || report.hints) continue;  // the solution's numbers are the key's
     out += "\nThe step as the solution works it:\n\\begin{quote}\n" + tex(step->title) + "\n" +
            latex_equation(key, *step) + "\n";
     for (const auto& r : step->remarks) out += "\n" + tex(r) + "\n";

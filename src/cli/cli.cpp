@@ -116,6 +116,8 @@ struct SolveArgs {
   CLI::Option* format_option = nullptr;
   Reveal reveal = Reveal::Never;
   CLI::Option* reveal_option = nullptr;
+  std::string answers = "after:3";  // --answers (page)
+  CLI::Option* answers_option = nullptr;
 };
 
 void add_solve(CLI::App& app, SolveArgs& a) {
@@ -154,6 +156,10 @@ void add_solve(CLI::App& app, SolveArgs& a) {
                          "Page: when the worked solution is shown (never: it is not in the page)",
                          {{"never", Reveal::Never}, {"after-check", Reveal::AfterCheck}, {"always", Reveal::Always}})
           ->default_str("never");
+  a.answers_option = solve->add_option(
+      "--answers", a.answers,
+      "Page: when a box's right value is shown: never, on-request (a button), or after:N checks of that box "
+      "(default after:3); until then a wrong value is told what kind of thing is wrong");
   add_max_output(solve, a.max_output);
   solve->add_option("--max-pixels", a.max_pixels,
                     "Refuse an incremental scan-line table of more pixels than this (default 10000000)");
@@ -465,10 +471,19 @@ int solve_pages(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   }
   if (a.out_dir.empty() && a.files.size() > 1)
     throw UsageError("a page is one problem's: give --out-dir DIR for several");
-  if (a.out_dir.empty()) return run_page(a.files, {a.output}, a.reveal, false, out, err);
-  if (!page_available()) return run_page(a.files, {}, a.reveal, true, out, err);  // says how to get it
+  const std::string& answers = a.answers;
+  const auto after = answers.rfind("after:", 0) == 0 ? answers.substr(6) : std::string();
+  const bool counted = !after.empty() && after.size() <= 3 &&
+                       std::all_of(after.begin(), after.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+                       std::stoi(after) >= 1 && std::stoi(after) <= 100;
+  if (answers != "never" && answers != "on-request" && !counted) {
+    throw UsageError("--answers: expected never, on-request or after:N (N checks of a box, 1 to 100), got " +
+                     quote(answers));
+  }
+  if (a.out_dir.empty()) return run_page(a.files, {a.output}, a.reveal, answers, false, out, err);
+  if (!page_available()) return run_page(a.files, {}, a.reveal, answers, true, out, err);  // says how to get it
   create_folder(a.out_dir, "outputs");
-  return run_page(a.files, paths_by_stem(a.files, a.out_dir, ".html"), a.reveal, true, out, err);
+  return run_page(a.files, paths_by_stem(a.files, a.out_dir, ".html"), a.reveal, answers, true, out, err);
 }
 
 int run_solve(SolveArgs a, std::ostream& out, std::ostream& err, std::ostream& notes) {
@@ -490,6 +505,7 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err, std::ostream& n
   const bool pdf = a.pdf;
   if (a.format == Format::Page) return solve_pages(a, out, err);
   if (a.reveal_option->count() > 0) throw UsageError("--reveal is for --format page");
+  if (a.answers_option->count() > 0) throw UsageError("--answers is for --format page");
   if (a.fragment && !format_given) a.format = Format::Tex;
   if (pdf && a.fragment) throw UsageError("a fragment is not a whole document and cannot be typeset alone");
   if (a.fragment && a.format != Format::Tex) throw UsageError("--fragment is for --format tex");

@@ -63,6 +63,9 @@ void add_check(CLI::App& app, CheckArgs& a) {
        {"first", CheckArgs::Attempts::First},
        {"last", CheckArgs::Attempts::Last}})
       ->default_str("highest");
+  check->add_flag("--hide-expected", a.hide_expected,
+                  "Reports for students before the answers are out: a wrong value is told what kind of thing is "
+                  "wrong (the mistake, or what the step is worked from), never the key's value or range");
   check->add_flag("--decimal-comma", a.decimal_comma,
                   "With --moodle-responses, read one comma in a number as a decimal point (1,20 is 1.2), as "
                   "Moodle does for attempts in a language that writes it so");
@@ -352,15 +355,17 @@ int run_check(CheckArgs a, std::ostream& out, std::ostream& err) {
   if (!a.gradebook.empty()) return run_gradebook(a, marker, out);
 
   const std::string& file = a.submissions[0];
-  const Report report = marker.mark([&] {
-    if (!is_answers_csv(file)) return marker.load(file);
-    const AnswersTable table(file);
-    if (table.rows() != 1) {
-      throw UsageError(fmt::format("{} holds {} rows of answers: give --gradebook FILE to write their marks to",
-                                   table.file(), table.rows()));
-    }
-    return table.submission(0, marker);
-  }());
+  const Report report = marker.mark(
+      [&] {
+        if (!is_answers_csv(file)) return marker.load(file);
+        const AnswersTable table(file);
+        if (table.rows() != 1) {
+          throw UsageError(fmt::format("{} holds {} rows of answers: give --gradebook FILE to write their marks to",
+                                       table.file(), table.rows()));
+        }
+        return table.submission(0, marker);
+      }(),
+      a.hide_expected ? Detail::Hints : Detail::Report);
   write_report(a, marker, report, {a.problem, file}, out);
   return report.passed() ? kExitOk : kExitWrongAnswers;
 }

@@ -33,6 +33,7 @@ struct CheckArgs {
   enum class Attempts { Highest, First, Last };
   Attempts attempts = Attempts::Highest;       // --attempts: which of a user's finished attempts counts
   bool decimal_comma = false;                  // --decimal-comma: the attempts' language writes 1,20
+  bool hide_expected = false;                  // --hide-expected: reports of hints (Detail::Hints)
   size_t max_output = kMaxOutputBytes;         // --max-output
   const CLI::Option* format_option = nullptr;  // given or not (else -o FILE's extension picks it)
 };
@@ -99,7 +100,9 @@ void gradebook_row(Gradebook& book, const std::string& file, const std::function
                    std::ostream& out, bool& all_passed);
 
 // What the reports and the gradebook are marked for: a report's words only when a report is written.
-inline Detail detail_for(const CheckArgs& a) { return a.out_dir.empty() ? Detail::Gradebook : Detail::Report; }
+inline Detail detail_for(const CheckArgs& a) {
+  return a.out_dir.empty() ? Detail::Gradebook : a.hide_expected ? Detail::Hints : Detail::Report;
+}
 
 // A gradebook for Moodle's grade import when --gradebook-format moodle asks for one.
 std::optional<MoodleGrades> moodle_grades(const CheckArgs& a, const std::string& identity, double quiz_grade = 0);

@@ -27,9 +27,10 @@ std::string markdown_part(const Problem& p, const Derivation& d, Part part) {
   return out.str();
 }
 
-std::string page_of(const std::string& file, Reveal reveal) {
+std::string page_of(const std::string& file, Reveal reveal, const std::string& answers) {
   PageContent c;
   c.reveal = reveal;
+  c.answers = answers;
   c.problem_text = read_input_file(file);
   const Problem p = parse_problem(parse_json_text(c.problem_text, file), file);
   const Derivation d = solve(p);
@@ -46,8 +47,8 @@ std::string page_of(const std::string& file, Reveal reveal) {
 
 }  // namespace
 
-int run_page(const std::vector<std::string>& files, const std::vector<std::string>& outputs, Reveal reveal, bool batch,
-             std::ostream& out, std::ostream& err) {
+int run_page(const std::vector<std::string>& files, const std::vector<std::string>& outputs, Reveal reveal,
+             const std::string& answers, bool batch, std::ostream& out, std::ostream& err) {
   if (!page_available()) {
     throw UsageError(
         "--format page needs the checker compiled to WebAssembly, which this build has not: install Emscripten "
@@ -57,7 +58,7 @@ int run_page(const std::vector<std::string>& files, const std::vector<std::strin
   int status = kExitOk;
   for (size_t i = 0; i < files.size(); ++i) {
     try {
-      const std::string page = page_of(files[i], reveal);
+      const std::string page = page_of(files[i], reveal, answers);
       check_output_size(outputs[i], page);
       if (outputs[i].empty() || outputs[i] == "-")
         out << page;

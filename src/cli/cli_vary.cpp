@@ -183,9 +183,9 @@ int check_one_variant(const CheckArgs& a, VariantMarkers& variants, const std::s
       throw UsageError(fmt::format("{} holds {} rows of answers: give --gradebook FILE to write their marks to",
                                    table.file(), table.rows()));
     }
-    m = mark_row(variants, table, 0, Detail::Report, nullptr);
+    m = mark_row(variants, table, 0, a.hide_expected ? Detail::Hints : Detail::Report, nullptr);
   } else {
-    m = mark_json(variants, file, Detail::Report, nullptr);
+    m = mark_json(variants, file, a.hide_expected ? Detail::Hints : Detail::Report, nullptr);
   }
   write_report(a, *m.marker, m.report, {file, *variants.file_of(m.report.student)}, out);
   return m.report.passed() ? kExitOk : kExitWrongAnswers;

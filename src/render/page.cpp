@@ -82,6 +82,7 @@ std::string render_page(const PageContent& c) {
                             {"solution", c.reveal == Reveal::Never ? std::string() : c.solution},
                             {"figure", c.figure_svg},
                             {"figure_alt", c.figure_alt},
+                            {"answers", c.answers},
                             {"reveal", c.reveal == Reveal::Always       ? "always"
                                        : c.reveal == Reveal::AfterCheck ? "after-check"
                                                                         : "never"}};

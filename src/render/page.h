@@ -29,6 +29,7 @@ struct PageContent {
   std::string figure_svg;    // empty for none
   std::string figure_alt;    // what the figure shows, in words (figure_description), for a screen reader
   Reveal reveal = Reveal::Never;
+  std::string answers = "after:3";  // when a box's right value is shown: never, on-request or after:N checks
 };
 
 // The page. Needs page_available().

@@ -219,6 +219,37 @@
     $("score").removeAttribute("data-score");
     $("score").removeAttribute("data-max");
   }
+  // A wrong value's verdict is a hint; the step's right value is shown by the lecturer's rule
+  // (solve --answers): after N checks of that box with it wrong, on request, or never.
+  const wrongChecks = {};
+  function rightValue(stepId) {
+    const step = steps.find((s) => s.id === stepId);
+    const sym = step ? symbol(step) : "";
+    return step ? "The right value: " + math((sym ? sym + " = " : "") + step.shown, false) + "." : "";
+  }
+  function offerAnswer(div, stepId) {
+    const rule = data.answers || "after:3";
+    if (rule === "never" || !steps.some((s) => s.id === stepId)) return;
+    const p = document.createElement("p");
+    p.className = "answer";
+    if (rule === "on-request") {
+      const button = document.createElement("button");
+      button.type = "button";
+      button.className = "secondary";
+      button.textContent = "Show the answer";
+      button.addEventListener("click", () => { p.innerHTML = rightValue(stepId); });
+      p.appendChild(button);
+    } else {
+      const after = Number(rule.slice(6));
+      if (wrongChecks[stepId] < after) {
+        const left = after - wrongChecks[stepId];
+        p.textContent = "The right value is shown after " + left + " more check" + (left === 1 ? "" : "s") + " with this box wrong.";
+      } else {
+        p.innerHTML = rightValue(stepId);
+      }
+    }
+    div.appendChild(p);
+  }
   const statusWords = { correct: "Correct", "follow-through": "Follow-through", incorrect: "Incorrect", "unknown-step": "Not a step", missing: "Missing" };
   // Links a box to what is said of it, for a screen reader, and marks it wrong when it is.
   function describe(input, id, invalid) {
@@ -259,6 +290,10 @@
       div.id = "verdict-" + v.id;
       const box = document.querySelector("[data-step-box=\"" + CSS.escape(v.id) + "\"]");
       if (box && v.status !== "unknown-step") {
+        if (v.status === "incorrect" || v.status === "follow-through") {
+          wrongChecks[v.id] = (wrongChecks[v.id] || 0) + 1;
+          offerAnswer(div, v.id);
+        }
         box.appendChild(div);
         for (const input of inputsOf(v.id)) describe(input, div.id, v.status === "incorrect");
       } else $("unknown").appendChild(div);
