@@ -12,10 +12,12 @@
 #include "check/answers.h"
 #include "check/checker.h"
 #include "check/render_check.h"
+#include "derive/step_id.h"
 #include "problem/error.h"
 #include "problem/json_reader.h"
 #include "problem/spec.h"
 #include "render/render_json.h"
+#include "text/rich_text.h"
 
 namespace {
 
@@ -44,7 +46,15 @@ EMSCRIPTEN_KEEPALIVE const char* shadestep_load(const char* problem_text, const 
     marker.reset();
     marker = std::make_unique<Marker>(
         shadestep::parse_problem(shadestep::parse_json_text(problem_text, problem_file), problem_file));
-    return give({{"derivation", shadestep::derivation_json(marker->key())}, {"required", marker->rules().required}});
+    // Each step in words for the page's headings ("Gouraud: intensity at A"), $…$ for its math.
+    nlohmann::json words = nlohmann::json::object();
+    for (const auto& step : marker->key().steps()) {
+      words[marker->key().name(step)] =
+          shadestep::rich_to_plain(shadestep::step_words(marker->key().quantity(step).id));
+    }
+    return give({{"derivation", shadestep::derivation_json(marker->key())},
+                 {"required", marker->rules().required},
+                 {"words", words}});
   } catch (const std::exception& e) {
     return fail(e);
   }

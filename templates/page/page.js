@@ -92,7 +92,7 @@
     solution.hidden = data.reveal !== "always";
   }
 
-  let steps = [], required = new Set(), student = data.student || "";
+  let steps = [], required = new Set(), words = {}, student = data.student || "";
 
   // The symbol a step finds: its formula's left-hand side ("\hat{N}_{A}").
   function symbol(step) {
@@ -106,8 +106,11 @@
     const isRequired = required.has(step.id);
     if (!isRequired) { fieldset.classList.add("optional"); fieldset.hidden = !$("every-step").checked; }
     const sym = symbol(step);
-    fieldset.innerHTML = "<legend>" + (sym ? math(sym, false) + " " : "") + "<span class=\"id\">" + escapeHtml(step.id) +
-      "</span>" + (isRequired ? "" : " (optional)") + "</legend><div class=\"title\">" + escapeHtml(step.title) + "</div>";
+    // The heading: the step in words with its symbol ("Gouraud: intensity at P, I_P"), its id
+    // small beside it; the solution's sentence below, its math typeset.
+    const heading = words[step.id] ? inline(words[step.id]) + (sym ? ", " + math(sym, false) : "") : (sym ? math(sym, false) : "");
+    fieldset.innerHTML = "<legend>" + heading + " <span class=\"id\">" + escapeHtml(step.id) +
+      "</span>" + (isRequired ? "" : " (optional)") + "</legend><div class=\"title\">" + inline(step.title) + "</div>";
     const row = document.createElement("div");
     row.className = "boxes";
     const parts = components[step.kind] || [null];
@@ -121,7 +124,7 @@
       input.spellcheck = false;
       input.dataset.step = id;
       input.id = "box-" + id;
-      input.setAttribute("aria-label", step.id + (part ? ", " + componentNames[part] : "") + ": " + step.title);
+      input.setAttribute("aria-label", (words[step.id] || step.id) + (part ? ", " + componentNames[part] : ""));
       label.htmlFor = input.id;
       label.textContent = part ? part : "value";
       label.appendChild(input);
@@ -346,6 +349,7 @@
     if (loaded.error) { $("error").textContent = loaded.error; return; }
     steps = loaded.derivation.steps;
     required = new Set(loaded.required);
+    words = loaded.words || {};
     const boxes = $("boxes");
     for (const step of steps) boxes.appendChild(boxesFor(step));
     $("every-step").addEventListener("change", showEveryStep);
