@@ -222,8 +222,11 @@ TEST_CASE("check --hide-expected tells what is wrong without the key's values", 
   CHECK(md.out.find("4.47") == std::string::npos);
   CHECK(md.out.find("4.49") == std::string::npos);
   CHECK(md.out.find("The step as the solution works it") == std::string::npos);
-  CHECK(md.out.find("You left out the ambient term $I_a k_a = 0.15$. Worked that way, $I_{P} = 3.71$.\n") !=
+  // The mistake in words and what it gives, at the problem's places: nothing of the key's
+  // (not the ambient term's value, nor the places at which the two would differ, nor a range).
+  CHECK(md.out.find("You seem to have left out the ambient term I\\_a k\\_a. Worked that way, $I_{P} = 3.71$.\n") !=
         std::string::npos);
+  CHECK(md.out.find("0.15") == std::string::npos);
   // No mistake explains 4.60: the step's inputs, by their symbols.
   CHECK(md.out.find("Not right. It is worked from $I_{Q}$ and $I_{R}$, with the problem's data: check those first, "
                     "then how the step puts them together.") != std::string::npos);

@@ -65,6 +65,17 @@ TEST_CASE("a student who rounds the unit normal as told and works on from it is 
       rich_to_plain(I.message) ==
       "Correct: it follows from your $\\hat{N}_{P} \\cdot \\hat{L} = 0.96$ and $\\hat{R}_{P} \\cdot \\hat{V} = 0.59$, "
       "all right as you wrote them (worked unrounded, the key gives 4.49).");
+  // As a hint (check --hide-expected, the page), without the key's value.
+  const Submission hinted = parse_submission(nlohmann::json::parse(R"({"answers": {"phong.Nhat_P": [-0.14, 0.24, 0.96],
+      "phong.NdotL_P": 0.96, "phong.R_P": [-0.27, 0.46, 0.84], "phong.RdotV_P": 0.59, "phong.I_P": 4.37}})"),
+                                             "a.json", m.key(), "P");
+  const Report h = m.mark(hinted, Detail::Hints);
+  CHECK(
+      rich_to_plain(fair_verdict(h, "phong.I_P").message) ==
+      "Correct: it follows from your $\\hat{N}_{P} \\cdot \\hat{L} = 0.96$ and $\\hat{R}_{P} \\cdot \\hat{V} = 0.59$, "
+      "all right as you wrote them.");
+  CHECK(h.hints);
+  CHECK_FALSE(fair_verdict(h, "phong.I_P").expected);
   // Handed in alone, 4.37 follows from nothing the student wrote: incorrect.
   CHECK(fair_verdict(fair_mark(m, R"({"answers": {"phong.I_P": 4.37}})"), "phong.I_P").status == Status::Incorrect);
 }

@@ -378,6 +378,10 @@ def main():
                 ("s2002", [p.replace(".", ",") for p in right(S, "s2002")], [right(F, "s2002")[0].replace(".", ",")])]
         b_rows = [["L", "F", sid, "Finished", "d", "d", "40 mins", "5.00", cells[S, sid], summary(p1), "-",
                    cells[F, sid], summary(p2), "-"] for sid, p1, p2 in quiz]
+        # A user whose ID number is blank: Moodle's import would match no user and stop, so
+        # Moodle's gradebook has no row for them (and says so on the terminal).
+        b_rows.append(["Blank", "Nobody", "", "Finished", "d", "d", "40 mins", "5.00", cells[S, "s2001"],
+                       summary(right(S, "s2001")), "-", cells[F, "s2001"], summary(right(F, "s2001")), "-"])
         b_csv = os.path.join(tmp, "quiz.csv")
         responses_file(b_csv, header2, b_rows)
         for comma in (False, True):
@@ -386,8 +390,10 @@ def main():
             extra = ["--decimal-comma"] if comma else []
             run(binary, "check", "--moodle-responses", b_csv, "--variants", variants, "--gradebook", g, *extra,
                 expect=1)
-            run(binary, "check", "--moodle-responses", b_csv, "--variants", variants, "--gradebook", m,
-                "--gradebook-format", "moodle", *extra, expect=1)
+            proc = run(binary, "check", "--moodle-responses", b_csv, "--variants", variants, "--gradebook", m,
+                       "--gradebook-format", "moodle", *extra, expect=1)
+            if f"{b_csv}:5: not in Moodle's gradebook: no ID number to key it by" not in proc.stdout:
+                problems.append(f"quiz: the attempt with no ID number: {proc.stdout}")
             # shadestep's own gradebook is a spreadsheet's: "+441234" is kept from being a formula there.
             book = {re.sub(r"^'(?=[=+\-@])", "", r["student"]): r for r in read_book(g)}
             if "'+441234" not in open(g, encoding="utf-8").read():

@@ -534,17 +534,23 @@ Ranges Marker::all_ranges(const Worked& w) const {
 std::string Marker::mistake_message(const Worked& w, const std::string& id, bool hints) const {
   const QuantityId wrong = *w.d().find(id);
   const Value& right = key_.quantity(*key_.find(id)).value;
+  const std::string& symbol = key_.quantity(*key_.find(id)).symbol;
+  // A hint: the mistake in words and what it gives at the problem's places, nothing of the
+  // key's (the explanation's numbers, the places at which the two differ, the range, are).
+  if (hints) {
+    const std::string worked = "Worked that way, " + math(symbol + " = " + key_.display(w.value(wrong))) + ".";
+    if (w.also == Mistake::None) return "You seem to have " + mistake_summary(w.mistake) + ". " + worked;
+    return fmt::format("You seem to have made two mistakes together: you {}, and you {}. {}",
+                       mistake_summary(w.mistake), mistake_summary(w.also), worked);
+  }
   // At the problem's places, or more where the two would print alike (never "3.42; … is 3.42"),
   // up to 12 (a value the same to 12 places prints at the problem's).
   int places = key_.decimals();
   while (places <= 12 && key_.display(w.value(wrong), places) == key_.display(right, places)) ++places;
   if (places > 12) places = key_.decimals();
-  const std::string that_way =
-      fmt::format("Worked that way, {}{}",
-                  math(key_.quantity(*key_.find(id)).symbol + " = " + key_.display(w.value(wrong), places)),
-                  mistake_reach(w, id, w.value(wrong)));
-  const std::string worked =
-      hints ? that_way + "." : fmt::format("{}; the right value is {}.", that_way, as_math(key_, right, places));
+  const std::string worked = fmt::format("Worked that way, {}{}; the right value is {}.",
+                                         math(symbol + " = " + key_.display(w.value(wrong), places)),
+                                         mistake_reach(w, id, w.value(wrong)), as_math(key_, right, places));
   if (w.also == Mistake::None) return explain_mistake(w.mistake, key_, w.d(), wrong, &w.main.n.carried) + " " + worked;
   return fmt::format("You made two mistakes together: you {}, and you {}. {}", mistake_summary(w.mistake),
                      mistake_summary(w.also), worked);
@@ -922,17 +928,17 @@ void Marker::mark_answer(Marking& m, size_t i, Verdict& v) const {
         v.used.push_back(name);
         shown.push_back(equals(key_, name, *m.answer[*key_.find(name)]));
       }
-      v.message = all_correct ? fmt::format(
-                                    "Correct: it follows from your {}, {} right as you wrote {} (worked "
-                                    "unrounded, the key gives {}).",
-                                    and_list(shown), used.size() == 1 ? "which is" : "all",
-                                    used.size() == 1 ? "it" : "them", as_math(key_, *v.expected))
-                  : m.hints ? fmt::format("It follows correctly from your {}, which {} {}: look at {} first.",
-                                          and_list(shown), used.size() == 1 ? "gives" : "give",
-                                          equals(key_, id, w.value(own)), used.size() == 1 ? "that" : "those")
-                            : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
-                                          as_math(key_, *v.expected), and_list(shown),
-                                          used.size() == 1 ? "gives" : "give", equals(key_, id, w.value(own)));
+      v.message =
+          all_correct
+              ? fmt::format("Correct: it follows from your {}, {} right as you wrote {}{}.", and_list(shown),
+                            used.size() == 1 ? "which is" : "all", used.size() == 1 ? "it" : "them",
+                            m.hints ? "" : " (worked unrounded, the key gives " + as_math(key_, *v.expected) + ")")
+          : m.hints ? fmt::format("It follows correctly from your {}, which {} {}: look at {} first.", and_list(shown),
+                                  used.size() == 1 ? "gives" : "give", equals(key_, id, w.value(own)),
+                                  used.size() == 1 ? "that" : "those")
+                    : fmt::format("Not the key's {}, but it follows correctly from your {}, which {} {}.",
+                                  as_math(key_, *v.expected), and_list(shown), used.size() == 1 ? "gives" : "give",
+                                  equals(key_, id, w.value(own)));
     }
     return;
   }

@@ -97,8 +97,9 @@ class MoodleResponses {
 
 // A number as Moodle's numerical question reads it (qtype_numerical_answer_processor::apply_units,
 // question/type/numerical/questiontype.php): every space removed; a sign, digits, a
-// fraction, an exponent written e-3, E-3, x10^-3, X10^-3, ×10^-3 or *10**-3; a "−" (U+2212)
-// read as "-". With a "." or several ",", each "," separates thousands; one "," alone is a
+// fraction, an exponent written e-3, E-3, x10^-3, ×10^-3 or *10**-3; and, beyond what
+// Moodle reads (so the re-mark is kinder than Moodle's grade there), X10^-3 and a "−" (U+2212)
+// as "-". With a "." or several ",", each "," separates thousands; one "," alone is a
 // decimal point with decimal_comma (an attempt in a language that writes 1,20), else a
 // thousands separator, and then `note` says so ("Read as 447: Moodle reads a comma as a
 // thousands separator here."). With typed, its text in the plain form a report shows

@@ -39,8 +39,7 @@ struct Attempt {
   // Each of shadestep's questions, marked, with the variant file it was marked against ("":
   // the problem's): a variant's marker may be let go of before the reports are written.
   std::vector<std::pair<std::string, Report>> questions;
-  Report total;                // all of them in one, "2:gouraud.I_P" for question 2's
-  std::vector<double> scores;  // each question's score
+  Report total;  // all of them in one, "2:gouraud.I_P" for question 2's
 };
 
 // The quiz's questions that are shadestep's, each a slot of the download, and what is marked
@@ -48,6 +47,7 @@ struct Attempt {
 struct Quiz {
   std::vector<size_t> slots;
   std::vector<std::vector<std::string>> required;  // by question
+  std::vector<std::string> first;                  // by question: the variant file first met there ("": the problem)
 };
 
 class MoodleMarking {
@@ -63,6 +63,7 @@ class MoodleMarking {
     if (!variants_) {
       q.slots.push_back(responses_.slots() == 1 ? 0 : kUnknownSlot);
       q.required.push_back(plain_->rules().required);
+      q.first.emplace_back();
       return q;
     }
     for (size_t slot = 0; slot < responses_.slots(); ++slot) {
@@ -72,6 +73,7 @@ class MoodleMarking {
         if (!file) continue;
         q.slots.push_back(slot);
         q.required.push_back(variants_->marker(*file).rules().required);
+        q.first.push_back(*file);
         break;
       }
     }
@@ -189,18 +191,11 @@ class MoodleMarking {
 
 // The gradebook's columns: each question's required steps, "N:id" and "Question N, …" in
 // words when the quiz has several.
-std::vector<GradebookColumn> quiz_columns(const Quiz& quiz, VariantMarkers* variants, const Marker* plain,
-                                          const MoodleResponses& responses) {
+std::vector<GradebookColumn> quiz_columns(const Quiz& quiz, VariantMarkers* variants, const Marker* plain) {
   std::vector<GradebookColumn> out;
   for (size_t i = 0; i < quiz.required.size(); ++i) {
-    const Marker* marker = plain;
-    if (variants) {  // the first variant met in this slot: its steps' words are every variant's
-      for (size_t r = 0; r < responses.rows() && marker == plain; ++r) {
-        const auto named = responses.named_variant(r, quiz.slots[i]);
-        if (const std::string* file = named ? variants->file_of(named->first, named->second) : nullptr)
-          marker = &variants->marker(*file);
-      }
-    }
+    // The first variant met in this slot: its steps' words are every variant's.
+    const Marker* marker = quiz.first[i].empty() ? plain : &variants->marker(quiz.first[i]);
     for (const auto& id : quiz.required[i]) {
       std::string words = rich_to_plain(step_words(marker->key().quantity(*marker->key().find(id)).id));
       if (quiz.required.size() == 1) {
@@ -297,7 +292,7 @@ int run_check_moodle(const CheckArgs& a, std::ostream& out, std::ostream& err) {
     }
   }
   ReportFiles reports(a, names, inputs);
-  Gradebook book(quiz_columns(quiz, v, p, responses),
+  Gradebook book(quiz_columns(quiz, v, p),
                  (p ? p : &variants->marker(variants->files().front()))->rules().repeated_once,
                  moodle_grades(a, key ? key->first : "ID number", responses.quiz_grade()),
                  quiz.slots.size() > 1 ? quiz.slots.size() : 0);
@@ -328,12 +323,19 @@ int run_check_moodle(const CheckArgs& a, std::ostream& out, std::ostream& err) {
     }
     if (!c) continue;
     const Report& total = c->total;
+    if (a.moodle_gradebook && c->identity.empty()) {
+      // Moodle's import would match no user and stop there: this attempt has no row.
+      out << fmt::format("{}: not in Moodle's gradebook: no {} to key it by\n", escape_controls(c->file),
+                         key ? key->first : "identity");
+      all_passed = false;
+      continue;
+    }
     all_passed = all_passed && total.passed();
     const std::string bad = bad_cells_text(total);
     out << fmt::format("{}: {} of {}{}\n", escape_controls(total.name()), total.score, total.max,
                        bad.empty() ? "" : " (" + escape_controls(bad) + ")");
     std::vector<double> scores;
-    for (const auto& [marker, report] : c->questions) scores.push_back(report.score);
+    for (const auto& question : c->questions) scores.push_back(question.second.score);
     book.add(total, c->identity, quiz.slots.size() > 1 ? scores : std::vector<double>());
     for (size_t q = 0; reports.on() && q < c->questions.size(); ++q) {
       Report report = c->questions[q].second;

@@ -193,8 +193,8 @@ int check_one_variant(const CheckArgs& a, VariantMarkers& variants, const std::s
 
 // An email address, roughly: the gradebook for Moodle is then keyed by "Email address".
 bool all_emails(const std::map<std::string, std::string>& by_student) {
-  return std::all_of(by_student.begin(), by_student.end(),
-                     [](const auto& s) { return s.first.find('@') != std::string::npos; });
+  return !by_student.empty() && std::all_of(by_student.begin(), by_student.end(),
+                                            [](const auto& s) { return s.first.find('@') != std::string::npos; });
 }
 
 }  // namespace

@@ -170,7 +170,8 @@
     const head = student ? "{\"student\": " + JSON.stringify(student) + ", " : "{";
     return head + "\"answers\": {" + read.answers.map(([id, v]) => JSON.stringify(id) + ": " + v).join(", ") + "}}";
   }
-  // What is typed is kept in the browser, per page (a variant's page is its own), until cleared.
+  // What is typed is kept in the browser for the problem's page (a variant's page is its own),
+  // until cleared.
   const storeKey = "shadestep:" + data.stem + ":" + (data.student || "");
   function saveTyped() {
     const typedNow = {};
@@ -334,8 +335,10 @@
     updateDownload();
   });
   const unavailable = (why) => {
-    $("loading").textContent = "This page cannot mark your answers here: " + why +
+    const text = "This page cannot mark your answers here: " + why +
       " Open it in a current browser (Firefox, Chrome, Safari or Edge), or check your answers with shadestep check.";
+    if ($("loading")) $("loading").textContent = text;
+    else $("error").textContent = text;
   };
   if (typeof WebAssembly !== "object") {
     unavailable("this browser runs no WebAssembly, which the checker is written in.");
@@ -346,7 +349,7 @@
     checker = module;
     const loaded = JSON.parse(checker.ccall("shadestep_load", "string", ["string", "string"], [data.problem, data.file]));
     $("loading").remove();
-    if (loaded.error) { $("error").textContent = loaded.error; return; }
+    if (loaded.error) { $("error").textContent = loaded.error; document.body.dataset.ready = "true"; return; }
     steps = loaded.derivation.steps;
     required = new Set(loaded.required);
     words = loaded.words || {};
