@@ -533,6 +533,9 @@ def main():
             start = dom.find('<section id="solution"')
             tag = dom[start:dom.find(">", start)]
             visible = start >= 0 and "hidden" not in tag and "Worked solution</h2>" in dom[start:]
+            section = dom[start:dom.find("</section>", start)]
+            if not shown and "katex" in section:  # typeset only when first shown
+                fail(f"--reveal {reveal}: the hidden solution is typeset {'after' if answers else 'before'} a check")
             if visible != shown:
                 fail(f"--reveal {reveal}: the solution is {'shown' if visible else 'hidden'} {'after' if answers else 'before'} a check")
         print(f"ok: --reveal {reveal}")

@@ -86,11 +86,18 @@
     const given = $("statement").querySelector("h2");
     $("statement").insertBefore(figure, given);
   }
+  // The worked solution is typeset when it is first shown: a page that hides it loads as fast
+  // as one without it.
   const solution = $("solution");
-  if (data.solution) {
-    solution.innerHTML = "<h2>Worked solution</h2>" + markdown(data.solution);
-    solution.hidden = data.reveal !== "always";
+  function showSolution() {
+    if (!data.solution) return;
+    if (!solution.dataset.typeset) {
+      solution.innerHTML = "<h2>Worked solution</h2>" + markdown(data.solution);
+      solution.dataset.typeset = "true";
+    }
+    solution.hidden = false;
   }
+  if (data.reveal === "always") showSolution();
 
   let steps = [], required = new Set(), words = {}, student = data.student || "";
 
@@ -306,7 +313,7 @@
     score.dataset.score = report.score;
     score.dataset.max = report.max;
     score.textContent = "Score: " + report.score + " of " + report.max;
-    if (data.solution && data.reveal === "after-check") solution.hidden = false;
+    if (data.reveal === "after-check") showSolution();
   }
   // After a check, the first box that holds no number, else the score, has the focus.
   function focusAfterCheck() {
