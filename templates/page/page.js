@@ -133,7 +133,10 @@
       input.id = "box-" + id;
       input.setAttribute("aria-label", (words[step.id] || step.id) + (part ? ", " + componentNames[part] : ""));
       label.htmlFor = input.id;
-      label.textContent = part ? part : "value";
+      const name = document.createElement("span");  // of one width, so that stacked boxes line up on a phone
+      name.className = "part";
+      name.textContent = part ? part : "value";
+      label.appendChild(name);
       label.appendChild(input);
       row.appendChild(label);
     }
