@@ -363,6 +363,17 @@ def cases(problem, page, stem, student):
     report = compare(f"{stem}: follow-through", problem, page, stem, through)
     if report and not any(v["status"] == "follow-through" for v in report["verdicts"]):
         fail(f"{stem}: no step followed through")
+    # Each follow-through links the boxes of the earlier answers it was worked from.
+    dom = page_dom(page, json.dumps(through))
+    for v in report["verdicts"] if report and "verdicts" in report else []:
+        if v["status"] != "follow-through" or not v.get("used"):
+            continue
+        start = dom.find(f'data-verdict="{v["id"]}"')
+        verdict = dom[start:dom.find("</div>", start)]
+        for u in v["used"]:
+            if f'href="#box-{u}' not in verdict:
+                fail(f"{stem}: the follow-through at {v['id']} does not link the box of {u}")
+                break
 
     # Typed into the boxes and checked, as a student does: a box that holds no number is said
     # on its own and the rest are marked, as check marks the answers without it; a student's

@@ -301,6 +301,17 @@
       const message = div.querySelector(".message");
       message.dataset.message = v.message;  // check's words; $…$ in them typeset
       message.innerHTML = inline(v.message);
+      // A follow-through links the earlier boxes it came from.
+      const from = (v.used || []).filter((u) => document.getElementById("box-" + u) || document.getElementById("box-" + u + ".x") || document.getElementById("box-" + u + ".r"));
+      if (v.status === "follow-through" && from.length) {
+        const links = document.createElement("span");
+        links.className = "from";
+        links.innerHTML = " Worked from: " + from.map((u) => {
+          const first = document.getElementById("box-" + u) ? "box-" + u : document.getElementById("box-" + u + ".x") ? "box-" + u + ".x" : "box-" + u + ".r";
+          return "<a href=\"#" + escapeHtml(first) + "\">" + inline(words[u] || u) + "</a>";
+        }).join(", ") + ".";
+        div.appendChild(links);
+      }
       div.id = "verdict-" + v.id;
       const box = document.querySelector("[data-step-box=\"" + CSS.escape(v.id) + "\"]");
       if (box && v.status !== "unknown-step") {
