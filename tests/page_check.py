@@ -508,6 +508,12 @@ def main():
         fail(f"after Clear my answers, a reload: the boxes hold {cleared.values}")
     print("ok: a reload keeps what was typed, Clear forgets it")
 
+    # A link's numbers fill the boxes as written: 3.860 keeps its places.
+    linked = Marks()
+    linked.feed(page_dom(rogers_page, '{"answers": {"flat": 3.860, "phong": 4.49}}', "0"))
+    if (linked.values.get("flat.I_P"), linked.values.get("phong.I_P")) != ("3.860", "4.49"):
+        fail(f"#answers= fills the boxes with {linked.values}")
+
     # Accessibility: axe-core finds no serious or critical violation before or after a check,
     # on Rogers' page, a colour problem's, a scan-line problem's and a variant's.
     if not os.path.exists(AXE):

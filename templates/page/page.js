@@ -211,8 +211,9 @@
       const step = steps.find((s) => s.id === id) || steps.filter((s) => s.technique === id).pop();
       if (!step) continue;
       const parts = components[step.kind];
-      if (parts && Array.isArray(value)) parts.forEach((p, k) => { if (value[k] !== undefined && value[k] !== null) $("box-" + step.id + "." + p).value = String(value[k]); });
-      else if (!parts) $("box-" + step.id).value = String(value);
+      const text = (v) => (v && typeof v === "object" && "written" in v ? v.written : String(v));
+      if (parts && Array.isArray(value)) parts.forEach((p, k) => { if (value[k] !== undefined && value[k] !== null) $("box-" + step.id + "." + p).value = text(value[k]); });
+      else if (!parts) $("box-" + step.id).value = text(value);
       if (!required.has(step.id)) { $("every-step").checked = true; showEveryStep(); }
     }
   }
@@ -385,7 +386,10 @@
       let text = "";
       try { text = decodeURIComponent(hash[1]); } catch (e) { text = hash[1]; }
       try {
-        const given = JSON.parse(text);
+        // Each number as it is written in the link ("4.50", not 4.5), where the browser gives
+        // a reviver the source text (JSON.parse's context); else its value.
+        const given = JSON.parse(text, (key, value, context) =>
+          typeof value === "number" && context && typeof context.source === "string" ? { written: context.source } : value);
         if (given && typeof given === "object") {
           if (typeof given.student === "string" && !student) student = given.student;
           fill(given.answers);
