@@ -85,7 +85,10 @@ def question_cell(bank_xml):
     by the download's format_text."""
     text = ET.fromstring(bank_xml).find(".//question[@type='cloze']/questiontext/text").text
     text = re.sub(r"\{\d+:NUMERICAL:[^}]*\}", "_____", text)  # get_question_summary
-    text = re.sub(r"</p>\s*", "\n\n", text)                    # html_to_text: a paragraph, then a blank line
+    # html_to_text: a line break after each paragraph, which the export makes three spaces, as
+    # Moodle 4.5's own code was measured to write it (../shared/notes/moodle.md): "Variant: s1001
+    # · template: rogers-surface   Polygon 1 lies…".
+    text = re.sub(r"</p>\s*", "\n", text)
     text = re.sub(r"<br\s*/?>", "\n", text)
     for c in ("</p>", "\n", "\r"):                              # format_text
         text = text.replace(c, "   ")
@@ -221,7 +224,7 @@ def main():
 
         # The question cell as Moodle writes it: the bank's first line, then three spaces.
         cell = cells["rogers-surface", "s2001"]
-        if not re.match(r"Variant: s2001 · template: rogers-surface {3}", cell) or "\n" in cell:
+        if not re.match(r"Variant: s2001 · template: rogers-surface {3}\S", cell) or "\n" in cell:
             problems.append(f"the question cell built is not Moodle's: {cell[:80]!r}")
 
         # 1. One question, drawn at random from the variants' category; the site's default
