@@ -492,6 +492,19 @@ def main():
     if r.returncode != 2 or "--answers: expected never, on-request or after:N" not in r.stderr:
         fail(f"--answers after:0: {r.returncode} {r.stderr!r}")
 
+    # --decimal-comma: "3,86" is 3.86; without it, a comma in a box is no number there.
+    for comma, expect in ((True, "correct"), (False, None)):
+        page = os.path.join(work, f"comma-{comma}.html")
+        r = run("solve", rogers, "-o", page, *(["--decimal-comma"] if comma else []))
+        assert r.returncode == 0, r.stderr
+        marks = Marks()
+        marks.feed(page_dom(page, "", 'document.getElementById("clear").click();'
+                                      'document.getElementById("box-flat.I_P").value = "3,86";' + click + "0"))
+        got = next((v["status"] for v in marks.verdicts if v["id"] == "flat.I_P"), None)
+        if expect and got != expect or not expect and not marks.box_errors.get("flat.I_P", "").startswith("Not a number"):
+            fail(f"--decimal-comma {comma}: 3,86 is {got}, the box says {marks.box_errors}")
+    print("ok: --decimal-comma")
+
     # What is typed is kept on a reload (per page), until "Clear my answers".
     rogers_page = os.path.join(work, "rogers-surface.html")
     typing = ('document.getElementById("box-flat.I_P").value = "3.86";'

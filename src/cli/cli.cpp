@@ -118,6 +118,8 @@ struct SolveArgs {
   CLI::Option* reveal_option = nullptr;
   std::string answers = "after:3";  // --answers (page)
   CLI::Option* answers_option = nullptr;
+  bool decimal_comma = false;  // --decimal-comma (page): its students write 1,20
+  CLI::Option* decimal_comma_option = nullptr;
 };
 
 void add_solve(CLI::App& app, SolveArgs& a) {
@@ -156,6 +158,9 @@ void add_solve(CLI::App& app, SolveArgs& a) {
                          "Page: when the worked solution is shown (never: it is not in the page)",
                          {{"never", Reveal::Never}, {"after-check", Reveal::AfterCheck}, {"always", Reveal::Always}})
           ->default_str("never");
+  a.decimal_comma_option =
+      solve->add_flag("--decimal-comma", a.decimal_comma,
+                      "Page: a comma in a box is its decimal point (1,20 is 1.2), for students who write numbers so");
   a.answers_option = solve->add_option(
       "--answers", a.answers,
       "Page: when a box's right value is shown: never, on-request (a button), or after:N checks of that box "
@@ -480,10 +485,11 @@ int solve_pages(const SolveArgs& a, std::ostream& out, std::ostream& err) {
     throw UsageError("--answers: expected never, on-request or after:N (N checks of a box, 1 to 100), got " +
                      quote(answers));
   }
-  if (a.out_dir.empty()) return run_page(a.files, {a.output}, a.reveal, answers, false, out, err);
-  if (!page_available()) return run_page(a.files, {}, a.reveal, answers, true, out, err);  // says how to get it
+  const PageRules rules{a.reveal, answers, a.decimal_comma};
+  if (a.out_dir.empty()) return run_page(a.files, {a.output}, rules, false, out, err);
+  if (!page_available()) return run_page(a.files, {}, rules, true, out, err);  // says how to get it
   create_folder(a.out_dir, "outputs");
-  return run_page(a.files, paths_by_stem(a.files, a.out_dir, ".html"), a.reveal, answers, true, out, err);
+  return run_page(a.files, paths_by_stem(a.files, a.out_dir, ".html"), rules, true, out, err);
 }
 
 int run_solve(SolveArgs a, std::ostream& out, std::ostream& err, std::ostream& notes) {
@@ -506,6 +512,7 @@ int run_solve(SolveArgs a, std::ostream& out, std::ostream& err, std::ostream& n
   if (a.format == Format::Page) return solve_pages(a, out, err);
   if (a.reveal_option->count() > 0) throw UsageError("--reveal is for --format page");
   if (a.answers_option->count() > 0) throw UsageError("--answers is for --format page");
+  if (a.decimal_comma_option->count() > 0) throw UsageError("--decimal-comma is for --format page");
   if (a.fragment && !format_given) a.format = Format::Tex;
   if (pdf && a.fragment) throw UsageError("a fragment is not a whole document and cannot be typeset alone");
   if (a.fragment && a.format != Format::Tex) throw UsageError("--fragment is for --format tex");

@@ -27,10 +27,11 @@ std::string markdown_part(const Problem& p, const Derivation& d, Part part) {
   return out.str();
 }
 
-std::string page_of(const std::string& file, Reveal reveal, const std::string& answers) {
+std::string page_of(const std::string& file, const PageRules& rules) {
   PageContent c;
-  c.reveal = reveal;
-  c.answers = answers;
+  c.reveal = rules.reveal;
+  c.answers = rules.answers;
+  c.decimal_comma = rules.decimal_comma;
   c.problem_text = read_input_file(file);
   const Problem p = parse_problem(parse_json_text(c.problem_text, file), file);
   const Derivation d = solve(p);
@@ -47,8 +48,8 @@ std::string page_of(const std::string& file, Reveal reveal, const std::string& a
 
 }  // namespace
 
-int run_page(const std::vector<std::string>& files, const std::vector<std::string>& outputs, Reveal reveal,
-             const std::string& answers, bool batch, std::ostream& out, std::ostream& err) {
+int run_page(const std::vector<std::string>& files, const std::vector<std::string>& outputs, const PageRules& rules,
+             bool batch, std::ostream& out, std::ostream& err) {
   if (!page_available()) {
     throw UsageError(
         "--format page needs the checker compiled to WebAssembly, which this build has not: install Emscripten "
@@ -58,7 +59,7 @@ int run_page(const std::vector<std::string>& files, const std::vector<std::strin
   int status = kExitOk;
   for (size_t i = 0; i < files.size(); ++i) {
     try {
-      const std::string page = page_of(files[i], reveal, answers);
+      const std::string page = page_of(files[i], rules);
       check_output_size(outputs[i], page);
       if (outputs[i].empty() || outputs[i] == "-")
         out << page;

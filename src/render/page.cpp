@@ -83,6 +83,7 @@ std::string render_page(const PageContent& c) {
                             {"figure", c.figure_svg},
                             {"figure_alt", c.figure_alt},
                             {"answers", c.answers},
+                            {"decimal_comma", c.decimal_comma},
                             {"reveal", c.reveal == Reveal::Always       ? "always"
                                        : c.reveal == Reveal::AfterCheck ? "after-check"
                                                                         : "never"}};

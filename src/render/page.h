@@ -30,6 +30,7 @@ struct PageContent {
   std::string figure_alt;    // what the figure shows, in words (figure_description), for a screen reader
   Reveal reveal = Reveal::Never;
   std::string answers = "after:3";  // when a box's right value is shown: never, on-request or after:N checks
+  bool decimal_comma = false;       // a comma in a box is its decimal point
 };
 
 // The page. Needs page_available().

@@ -148,11 +148,15 @@
   // "4." and "04.47" as they mean. {text}: the number as JSON writes it, at the places typed
   // (4.50 stands for what rounds to it, not 4.5); {error}: in words, for the box; {}: blank.
   function readBox(raw) {
-    const t = raw.trim().replace(/\u2212/g, "-");
+    let t = raw.trim().replace(/\u2212/g, "-");
     if (t === "") return {};
+    // Where the lecturer says the students write 1,20: one comma, and no point, is the decimal point.
+    if (data.decimal_comma && /^[^.,]*,[^.,]*$/.test(t)) t = t.replace(",", ".");
     const m = /^([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?$/.exec(t);
     if (!m || (m[2] === "" && !m[3])) {
-      return { error: "Not a number: type a number such as 4.47, with a point for the decimals and a minus sign where it is negative." };
+      return { error: data.decimal_comma
+        ? "Not a number: type a number such as 4,47, with a comma for the decimals and a minus sign where it is negative."
+        : "Not a number: type a number such as 4.47, with a point for the decimals and a minus sign where it is negative." };
     }
     const text = (m[1] === "-" ? "-" : "") + (m[2].replace(/^0+(?=[0-9])/, "") || "0") + (m[3] ? "." + m[3] : "") +
       (m[4] !== undefined ? "e" + m[4] : "");
