@@ -208,7 +208,7 @@ DOM_AFTER = """(() => {
 })()"""
 
 
-def page_dom(page, answers_text, actions=None, axe=None):
+def page_dom(page, answers_text, actions=None, axe=None, width=None):
     """The page's DOM, opened in a new tab (#answers= given unless empty), once it is ready;
     with actions (JavaScript run then, as a student's typing and clicks), after them. With axe
     (a list), axe-core's serious and critical violations before and after the actions are
@@ -221,6 +221,9 @@ def page_dom(page, answers_text, actions=None, axe=None):
     session = browser.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
     try:
         browser.call("Page.enable", session=session)
+        if width:  # a phone's screen
+            browser.call("Emulation.setDeviceMetricsOverride",
+                         {"width": width, "height": 800, "deviceScaleFactor": 1, "mobile": True}, session)
         browser.events.clear()
         navigated = browser.call("Page.navigate", {"url": url}, session, f"opening {name}")
         if navigated.get("errorText"):
@@ -569,6 +572,22 @@ def main():
             if visible != shown:
                 fail(f"--reveal {reveal}: the solution is {'shown' if visible else 'hidden'} {'after' if answers else 'before'} a check")
         print(f"ok: --reveal {reveal}")
+
+    # On a phone (390 px), the worked solution's display equations are set to fit.
+    page = os.path.join(work, "reveal-always.html")
+    count = ('(() => { const all = Array.from(document.querySelectorAll("#solution .katex-display"));'
+             ' const wide = all.filter((e) => e.scrollWidth > e.clientWidth + 1).length;'
+             ' document.body.dataset.equations = all.length + " " + wide; return 0; })()')
+    dom = page_dom(page, "", count, width=390)
+    marker = 'data-equations="'
+    at = dom.find(marker)
+    shown, wide = (int(x) for x in dom[at + len(marker):dom.find('"', at + len(marker))].split()) if at >= 0 else (0, -1)
+    # Without it, 35 of Rogers' 39 scrolled; set at three fifths of their size at least, 9 still
+    # do, each by at most a sixth (the vectors written out with every component): at most a
+    # quarter may.
+    if shown < 20 or wide * 4 > shown:
+        fail(f"at 390 px, {wide} of the solution's {shown} display equations scroll sideways")
+    print(f"ok: at 390 px, {wide} of the solution's {shown} display equations scroll sideways")
 
 
 browser = Browser()

@@ -78,6 +78,7 @@
   }
 
   $("statement").innerHTML = markdown(data.statement);
+  // (fitEquations, below, sets the statement's display equations to the page's width too.)
   if (data.figure) {
     const figure = document.createElement("figure");
     figure.innerHTML = data.figure.replace(/^<\?xml[^>]*>\s*/, "");
@@ -89,6 +90,15 @@
   // The worked solution is typeset when it is first shown: a page that hides it loads as fast
   // as one without it.
   const solution = $("solution");
+  // A display equation wider than the page (a phone's 390 px) is set smaller to fit, down to
+  // three fifths of its size, and scrolls sideways only beyond that.
+  function fitEquations(root) {
+    for (const eq of root.querySelectorAll(".katex-display")) {
+      eq.style.fontSize = "";
+      const ratio = eq.clientWidth / eq.scrollWidth;
+      if (ratio < 1) eq.style.fontSize = Math.max(0.6, Math.floor(ratio * 100) / 100) + "em";
+    }
+  }
   function showSolution() {
     if (!data.solution) return;
     if (!solution.dataset.typeset) {
@@ -96,8 +106,15 @@
       solution.dataset.typeset = "true";
     }
     solution.hidden = false;
+    fitEquations(solution);
   }
+  let resizing = null;
+  window.addEventListener("resize", () => {
+    clearTimeout(resizing);
+    resizing = setTimeout(() => { if (!solution.hidden) fitEquations(solution); fitEquations($("statement")); }, 100);
+  });
   if (data.reveal === "always") showSolution();
+  fitEquations($("statement"));
 
   let steps = [], required = new Set(), words = {}, student = data.student || "";
 
