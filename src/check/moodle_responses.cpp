@@ -15,8 +15,6 @@ namespace shadestep {
 
 namespace {
 
-constexpr size_t kNone = static_cast<size_t>(-1);  // MoodleResponses::kNoColumn
-
 // The slot N of a header "WORD N" (Response 3 → 3), or 0.
 size_t slot_of(std::string_view header, std::string_view word) {
   if (header.size() <= word.size() || ascii_lower(header.substr(0, word.size())) != word) return 0;
@@ -131,7 +129,7 @@ std::optional<double> moodle_number(std::string_view text, std::string& why, std
 }
 
 MoodleResponses::MoodleResponses(const std::string& path, bool decimal_comma)
-    : file_(path == "-" ? "<stdin>" : path), decimal_comma_(decimal_comma), first_name_(kNone), last_name_(kNone) {
+    : file_(path == "-" ? "<stdin>" : path), decimal_comma_(decimal_comma) {
   const std::string text = read_input_file(path);
   records_ = parse_csv(text, file_, sniff_csv_separator(text));
   if (records_.empty()) throw InputError(file_, "", "empty; expected a Moodle quiz's Responses report (CSV)");
@@ -173,7 +171,7 @@ MoodleResponses::MoodleResponses(const std::string& path, bool decimal_comma)
     responses_.push_back(response.second);
     slot_numbers_.push_back(slot);
     const auto q = std::find_if(questions.begin(), questions.end(), [&](const auto& p) { return p.first == slot; });
-    questions_.push_back(q == questions.end() ? kNone : q->second);
+    questions_.push_back(q == questions.end() ? kNoColumn : q->second);
   }
   if (responses_.size() > 1 && questions.empty()) {
     throw InputError(file_, "",
@@ -194,19 +192,19 @@ std::string MoodleResponses::cell(size_t r, size_t k) const {
 }
 
 std::string MoodleResponses::name(size_t r) const {
-  const std::string first = first_name_ == kNone ? "" : cell(r, first_name_);
-  const std::string last = last_name_ == kNone ? "" : cell(r, last_name_);
+  const std::string first = first_name_ == kNoColumn ? "" : cell(r, first_name_);
+  const std::string last = last_name_ == kNoColumn ? "" : cell(r, last_name_);
   return first.empty() || last.empty() ? first + last : first + " " + last;
 }
 
 bool MoodleResponses::has_question_text() const {
-  return std::any_of(questions_.begin(), questions_.end(), [](size_t k) { return k != kNone; });
+  return std::any_of(questions_.begin(), questions_.end(), [](size_t k) { return k != kNoColumn; });
 }
 
 std::optional<std::pair<std::string, std::string>> MoodleResponses::named_variant(size_t r, size_t slot) const {
   const size_t k = questions_.at(slot);
   const auto& fields = records_.at(r + 1).fields;
-  if (k == kNone || k >= fields.size()) return std::nullopt;
+  if (k == kNoColumn || k >= fields.size()) return std::nullopt;
   return variant_line(fields[k]);
 }
 

@@ -91,7 +91,7 @@ class MoodleResponses {
   std::vector<size_t> responses_,
       questions_;  // "Response N" and "Question N" columns, by slot (questions_: kNoColumn when absent)
   std::vector<size_t> slot_numbers_;
-  size_t first_name_, last_name_, status_ = kNoColumn;
+  size_t first_name_ = kNoColumn, last_name_ = kNoColumn, status_ = kNoColumn;
   double quiz_grade_ = 0;
 };
 

@@ -214,7 +214,7 @@ void gradebook_row(Gradebook& book, const std::string& file, const std::function
   const std::string bad = bad_cells_text(report);
   out << fmt::format("{}: {} of {}{}\n", escape_controls(report.name()), report.score, report.max,
                      bad.empty() ? "" : " (" + escape_controls(bad) + ")");
-  book.add(report, marked->identity);
+  book.add(report);
   if (reports.on()) reports.write(*marked->marker, report);  // a report that cannot be written ends the run
 }
 
@@ -295,7 +295,7 @@ int run_gradebook(const CheckArgs& a, const Marker& marker, std::ostream& out) {
         gradebook_row(
             book, table.file(),
             [&] {
-              return Marked{marker.mark(table.submission(r, marker), detail), &marker, ""};
+              return Marked{marker.mark(table.submission(r, marker), detail), &marker};
             },
             reports, out, all_passed);
       }
@@ -304,7 +304,7 @@ int run_gradebook(const CheckArgs& a, const Marker& marker, std::ostream& out) {
     gradebook_row(
         book, file,
         [&] {
-          return Marked{marker.mark(marker.load(file), detail), &marker, ""};
+          return Marked{marker.mark(marker.load(file), detail), &marker};
         },
         reports, out, all_passed);
   }

@@ -48,12 +48,10 @@ void add_check(CLI::App& app, CheckArgs& args);
 // right answer) go to err, once per problem or variant.
 int run_check(CheckArgs args, std::ostream& out, std::ostream& err);
 
-// A marked submission, the marker that marked it (for its report), and the student's
-// identity in a gradebook for Moodle (empty: the report's name).
+// A marked submission, and the marker that marked it (for its report).
 struct Marked {
   Report report;
   const Marker* marker = nullptr;
-  std::string identity;
 };
 
 // The report of one submission in the --format asked for (a PDF's bytes, typeset for output).

@@ -162,8 +162,7 @@ Marked mark_json(VariantMarkers& variants, const std::string& file, Detail detai
     root.fail("names no \"student\", so it has no variant to be marked against");
   const std::string student = root.at("student").string();
   const Marker& marker = variants.marker_of(student, file, root.at("student").pointer(), "", columns);
-  return {marker.mark(parse_submission(document, file, marker.key(), marker.problem().point.name), detail), &marker,
-          ""};
+  return {marker.mark(parse_submission(document, file, marker.key(), marker.problem().point.name), detail), &marker};
 }
 
 // Row r of a spreadsheet marked against its student's variant.
@@ -171,7 +170,7 @@ Marked mark_row(VariantMarkers& variants, const AnswersTable& table, size_t r, D
                 const std::vector<std::string>* columns) {
   const std::string student = table.student(r);
   const Marker& marker = variants.marker_of(student, table.file(), "", fmt::format("row {}: ", table.row(r)), columns);
-  return {marker.mark(table.submission(r, marker), detail), &marker, ""};
+  return {marker.mark(table.submission(r, marker), detail), &marker};
 }
 
 // `check --variants DIR SUB -o REPORT`: one submission marked against its variant, and its report.
