@@ -96,16 +96,13 @@ std::string step_words_of(const Marker& marker, const std::string& id) {
 
 std::string words(const Marker& marker, const Verdict& v) { return step_words_of(marker, v.id); }
 
-// A cell of free text: one a spreadsheet would run as a formula is kept as text (ids stay as
-// they are, in Moodle's gradebook: csv_field).
+// A cell of free text, quoted as csv_field quotes it, where one a spreadsheet would run as a
+// formula is kept as text: a tab or a carriage return may come before the formula (OWASP's CSV
+// injection rules), so a cell starting with one is too. (An id in Moodle's gradebook is written
+// by csv_field alone: Moodle matches it letter for letter.)
 std::string text_cell(std::string s) {
-  // A cell a spreadsheet would run as a formula is kept as text; a tab or a carriage return
-  // may come before the formula (OWASP's CSV injection rules), so a cell starting with one is too.
   if (!s.empty() && std::string_view("=+-@\t\r").find(s[0]) != std::string_view::npos) s = "'" + s;
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
+  return csv_field(s);
 }
 
 }  // namespace
